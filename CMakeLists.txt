@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(tfsph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TFSPH_NATIVE "Optimise for the build machine (-march=native)" OFF)
+option(TFSPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+
+set(TFSPH_WARNINGS -Wall -Wextra -Wpedantic)
+
+add_subdirectory(src)
+add_subdirectory(applications)
+
+if(TFSPH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY etc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfsph/etc)
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/tfsphConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tfsphConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tfsph)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tfsphConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tfsphConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/tfsphConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tfsph)
+install(EXPORT tfsphTargets NAMESPACE tfsph:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tfsph)

@@ -1,0 +1,8 @@
+find_package(CLI11 REQUIRED)
+foreach(app tfsphSolver tfsphCheckCase)
+  add_executable(${app} ${app}/${app}.cpp)
+  target_link_libraries(${app} PRIVATE tfsph CLI11::CLI11)
+  target_compile_options(${app} PRIVATE ${TFSPH_WARNINGS})
+  set_target_properties(${app} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+  install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()

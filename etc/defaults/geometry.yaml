@@ -1,0 +1,9 @@
+# Defaults of constant/geometry.
+# dimension        required: 2 or 3
+# particleSpacing  [m] required: initial lattice spacing dx
+# domain: {min, max} [m] required: box that holds every particle (cell-list extent)
+# blocks: list of {name, phase, shape, ...shape keys, hydrostatic}
+# walls:  list of {name, shape, ...shape keys}
+walls: []
+blockEntry:          # defaults of each entry of blocks
+  hydrostatic: true  # start at hydrostatic density below the block's top surface

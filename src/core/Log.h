@@ -1,0 +1,36 @@
+#pragma once
+// The run log: every message goes to the terminal and to log.<app> in the case directory.
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <string>
+
+namespace tfsph {
+
+class Log {
+public:
+    static Log& instance();
+    /// Opens `path` (truncating it); until then messages go to the terminal only.
+    void open(const std::string& path);
+    void setQuiet(bool quiet) { quiet_ = quiet; }
+    void write(const std::string& line);
+    /// The progress line: overwritten in place on a terminal, not copied to the log file.
+    void progress(const std::string& line);
+    void endProgress();
+    bool terminal() const { return terminal_; }
+    ~Log();
+
+private:
+    Log();
+    std::FILE* file_ = nullptr;
+    bool terminal_ = false;
+    bool quiet_ = false;
+    bool progressShown_ = false;
+};
+
+template <class... Args> void info(fmt::format_string<Args...> f, Args&&... args) {
+    Log::instance().write(fmt::format(f, std::forward<Args>(args)...));
+}
+
+} // namespace tfsph

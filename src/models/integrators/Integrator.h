@@ -1,0 +1,42 @@
+#pragma once
+// Time integrators. A solver exposes its state as an IntegrationSystem: the particle sets with
+// their "velocity", "density", "acceleration" and "densityRate" fields, a way to evaluate the
+// rates at the current state, and the stable time step for them.
+
+#include "core/ParticleSet.h"
+
+#include <string>
+#include <vector>
+
+namespace tfsph {
+
+class Dictionary;
+
+template <int D> struct IntegratedSet {
+    ParticleSet<D>* set;
+    bool moving; ///< false for fixed walls: only their density is integrated
+};
+
+template <int D> class IntegrationSystem {
+public:
+    virtual ~IntegrationSystem() = default;
+    virtual std::vector<IntegratedSet<D>> integratedSets() = 0;
+    /// Evaluates "acceleration" and "densityRate" of every set at the current state.
+    virtual void computeRates() = 0;
+    /// The largest stable time step for the rates last computed.
+    virtual double stableTimeStep() const = 0;
+    /// Called after positions or densities changed (periodic wrap, EOS, wall clamps).
+    virtual void stateChanged() = 0;
+};
+
+template <int D> class Integrator {
+public:
+    static const char* category() { return "timeIntegration"; }
+    virtual ~Integrator() = default;
+    /// Adds the fields the scheme keeps between steps.
+    virtual void prepare(IntegrationSystem<D>& system) = 0;
+    /// Advances one step of at most `dtMax`; returns the step taken.
+    virtual double advance(IntegrationSystem<D>& system, double dtMax) = 0;
+};
+
+} // namespace tfsph

@@ -1,0 +1,35 @@
+#pragma once
+// The chosen kernel sampled once per run in s = r^2/h^2, so that the pair loops evaluate any
+// kernel (built-in or plugin) with no virtual call and no square root per pair.
+
+#include "models/kernels/Kernel.h"
+
+#include <vector>
+
+namespace tfsph {
+
+class KernelTable {
+public:
+    KernelTable() = default;
+    KernelTable(const Kernel& kernel, double h, int dim, int samples = 16384);
+
+    double supportRadius() const { return radius_; }
+    double radius2() const { return radius2_; }
+    double h() const { return h_; }
+
+    /// W and F = (dW/dr)/r at squared distance r2 < radius2(); gradW_i = (x_i - x_j) F.
+    void eval(double r2, double& w, double& f) const {
+        double u = r2 * scale_;
+        auto k = static_cast<std::size_t>(u);
+        double t = u - static_cast<double>(k);
+        const double* e = &table_[2 * k];
+        w = e[0] + t * (e[2] - e[0]);
+        f = e[1] + t * (e[3] - e[1]);
+    }
+
+private:
+    std::vector<double> table_; ///< interleaved (W, F) at s_k, k = 0..samples+1
+    double h_ = 0, radius_ = 0, radius2_ = 0, scale_ = 0;
+};
+
+} // namespace tfsph

@@ -1,0 +1,76 @@
+#pragma once
+// Weakly compressible single-phase fluid (the seed paper's water phase, Eqs. 9 and 18 without
+// the soil terms): continuity with delta-SPH diffusion, momentum with pressure, artificial and
+// laminar viscosity and gravity, dynamic wall particles, periodic axes. Pair loops gather per
+// particle (no atomics), instantiated for the active terms (a scene pays only for what it
+// enables).
+
+#include "boundaries/BoundaryCondition.h"
+#include "core/CellList.h"
+#include "models/densityDiffusion/DensityDiffusion.h"
+#include "models/eos/EquationOfState.h"
+#include "models/integrators/Integrator.h"
+#include "models/kernels/KernelTable.h"
+#include "models/viscosity/ArtificialViscosity.h"
+#include "solvers/Solver.h"
+
+namespace tfsph {
+
+template <int D> class FluidSolver final : public Solver, public IntegrationSystem<D> {
+public:
+    explicit FluidSolver(const Case& c);
+
+    double advance(double dtMax) override;
+    void write(PvdCollection& pvd, double time, int index) const override;
+    std::size_t particleCount() const override;
+    std::vector<BlockCount> blocks() const override;
+    std::vector<std::string> describe() const override;
+    double estimatedTimeStep() const override;
+    int rateEvaluationsPerStep() const override { return evaluationsPerStep_; }
+
+    std::vector<IntegratedSet<D>> integratedSets() override;
+    void computeRates() override;
+    double stableTimeStep() const override;
+    void stateChanged() override;
+
+    ParticleSet<D>& fluid() { return fluid_; }
+    const ParticleSet<D>& fluid() const { return fluid_; }
+    std::vector<ParticleSet<D>>& walls() { return walls_; }
+    const Grid<D>& grid() const { return grid_; }
+    double h() const { return kernel_.h(); }
+    double dx() const { return dx_; }
+
+private:
+    void readPhase(const Dictionary& phases);
+    void readSchemes(const Dictionary& schemes);
+    void buildParticles(const Dictionary& geometry, const Dictionary& bcs);
+    void addFields(ParticleSet<D>& set);
+    template <bool AV, bool LAM, bool DIFF> void fluidRates();
+    void wallRates(std::size_t w);
+    void checkParticles() const;
+    void checkOverlap();
+
+    std::string phaseName_ = "water";
+    std::unique_ptr<Kernel> kernelModel_;
+    std::string kernelName_, eosName_, avName_, viscName_, diffName_, integratorName_;
+    KernelTable kernel_;
+    std::unique_ptr<EquationOfState> eos_;
+    ArtificialViscosityCoefficients av_;
+    DensityDiffusionCoefficients diffusion_;
+    double nu_ = 0.0;
+    double dx_ = 0.0, hdx_ = 0.0, cfl_ = 0.2;
+    Vec<D> gravity_ = Vec<D>::Zero();
+    std::unique_ptr<Integrator<D>> integrator_;
+    int evaluationsPerStep_ = 1;
+
+    Grid<D> grid_;
+    ParticleSet<D> fluid_{"water"};
+    std::vector<ParticleSet<D>> walls_;
+    std::vector<WallInteraction> wallInteraction_;
+    std::vector<std::string> wallBcNames_;
+    CellList<D> fluidCells_;
+    std::vector<CellList<D>> wallCells_;
+    std::vector<double> maxMu_; ///< per fluid particle: max |h v.x/(r^2+eta^2)|, for the CFL
+};
+
+} // namespace tfsph

@@ -1,0 +1,12 @@
+#include "solvers/Solver.h"
+
+#include "solvers/FluidSolver.h"
+
+namespace tfsph {
+
+std::unique_ptr<Solver> makeSolver(const Case& c) {
+    if (c.dimension() == 2) return std::make_unique<FluidSolver<2>>(c);
+    return std::make_unique<FluidSolver<3>>(c);
+}
+
+} // namespace tfsph
