@@ -1,2 +1,35 @@
-add_executable(tfsphUnitTests dummy.cpp)
-target_link_libraries(tfsphUnitTests PRIVATE tfsph GTest::gtest_main)
+include(GoogleTest)
+set(TFSPH_TEST_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+
+function(tfsph_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE tfsph GTest::gtest_main ${VTK_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    TFSPH_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TFSPH_TEST_SCRATCH_DIR="${TFSPH_TEST_SCRATCH}/${name}"
+    TFSPH_TEST_BIN_DIR="${PROJECT_BINARY_DIR}/applications")
+  target_compile_options(${name} PRIVATE ${TFSPH_WARNINGS})
+  vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
+tfsph_test(tfsphUnitTests unit ${UNIT_SOURCES})
+file(GLOB VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
+tfsph_test(tfsphValidationTests validation ${VALIDATION_SOURCES})
+file(GLOB REGRESSION_SOURCES CONFIGURE_DEPENDS regression/*.cpp)
+tfsph_test(tfsphRegressionTests regression ${REGRESSION_SOURCES})
+
+foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D)
+  add_test(NAME tutorialSmoke.${tutorial}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialSmoke.sh
+            $<TARGET_FILE:tfsphSolver> $<TARGET_FILE:tfsphCheckCase>
+            ${PROJECT_SOURCE_DIR}/tutorials/${tutorial} ${TFSPH_TEST_SCRATCH}/smoke/${tutorial})
+  set_tests_properties(tutorialSmoke.${tutorial} PROPERTIES LABELS regression)
+endforeach()
+
+add_test(NAME pluginFromInstalledPackage
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/pluginInstall.sh
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/tutorials/pluginEOS ${TFSPH_TEST_SCRATCH}/plugin)
+set_tests_properties(pluginFromInstalledPackage PROPERTIES LABELS regression TIMEOUT 600)

@@ -111,6 +111,7 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         if (pts.empty()) w.fail("name", fmt::format("wall set '{}' holds no particles", name));
         walls_.emplace_back(name);
         addFields(walls_.back());
+        walls_.back().addVector("noSlipVelocity");
         walls_.back().append(pts, nextId);
         nextId += static_cast<Index>(pts.size());
         Dictionary bc = bcs.sub(name);
@@ -120,10 +121,6 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         wallBcNames_.push_back(bc.get<std::string>("type"));
     }
     wallCells_.resize(walls_.size());
-
-    const double mass = eos_->rho0() * std::pow(dx_, D);
-    for (auto* set : std::vector<ParticleSet<D>*>{&fluid_}) std::fill(set->scalar("mass").begin(), set->scalar("mass").end(), mass);
-    for (auto& w : walls_) std::fill(w.scalar("mass").begin(), w.scalar("mass").end(), mass);
 
     // Hydrostatic start: p = rho0 |g| (surface - height), surface half a spacing above the top row.
     const double g = gravity_.norm();
@@ -147,6 +144,16 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
             double depth = std::isinf(tankSurface) ? 0.0 : std::max(0.0, tankSurface - wx[i].dot(up));
             wr[i] = eos_->density(eos_->rho0() * g * depth);
         }
+    }
+    // Mass consistent with the lattice: m = rho dx^D, so that V = m / rho = dx^D exactly and the
+    // kernel sums of the initial state carry no error from the hydrostatic compression.
+    const double volume = std::pow(dx_, D);
+    std::vector<ParticleSet<D>*> all{&fluid_};
+    for (auto& w : walls_) all.push_back(&w);
+    for (auto* set : all) {
+        auto& m = set->scalar("mass");
+        const auto& r = set->scalar("density");
+        for (std::size_t i = 0; i < m.size(); ++i) m[i] = r[i] * volume;
     }
     maxMu_.assign(fluid_.size(), 0.0);
     checkParticles();
@@ -178,6 +185,7 @@ template <int D> std::vector<IntegratedSet<D>> FluidSolver<D>::integratedSets() 
 template <int D> void FluidSolver<D>::computeRates() {
     fluidCells_.build(grid_, fluid_);
     for (std::size_t w = 0; w < walls_.size(); ++w) wallCells_[w].build(grid_, walls_[w]);
+    for (std::size_t w = 0; w < walls_.size(); ++w) wallRates(w);
     const bool av = av_.active(), lam = nu_ > 0, diff = diffusion_.active();
     if (av && lam && diff) fluidRates<true, true, true>();
     else if (av && lam) fluidRates<true, true, false>();
@@ -187,7 +195,6 @@ template <int D> void FluidSolver<D>::computeRates() {
     else if (lam) fluidRates<false, true, false>();
     else if (diff) fluidRates<false, false, true>();
     else fluidRates<false, false, false>();
-    for (std::size_t w = 0; w < walls_.size(); ++w) wallRates(w);
 }
 
 template <int D>
@@ -227,7 +234,9 @@ void FluidSolver<D>::fluidRates() {
             if constexpr (AV)
                 if (vr < 0) coef += (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
             ai -= (mj * coef * F) * dxv;
-            if constexpr (LAM) ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * r2 * F / (r2 + eta2)) * vij;
+            // Morris et al. (1997) laminar term; x.gradW / r^2 = F is finite at r = 0, so the
+            // usual 0.01 h^2 regulariser (a 2 % bias at h/dx = 1.5) is not needed.
+            if constexpr (LAM) ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * F) * vij;
             if constexpr (DIFF) {
                 const double rhoH = -hydro * g.dot(dxv);
                 di -= dcoef * 2.0 * ((rhoj - rhoi) - rhoH) * F * mj / rhoj;
@@ -240,6 +249,7 @@ void FluidSolver<D>::fluidRates() {
             const auto& wp = walls_[w].scalar("pressure");
             const auto& wc = walls_[w].scalar("soundSpeed");
             const auto& wm = walls_[w].scalar("mass");
+            const auto& wvNoSlip = walls_[w].vector("noSlipVelocity");
             const bool avWall = AV && av_.walls, lamWall = LAM && wallInteraction_[w].noSlip;
             wallCells_[w].forCandidates(xi, wx.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
                 if (r2 >= R2) return;
@@ -254,7 +264,8 @@ void FluidSolver<D>::fluidRates() {
                 if (avWall && vr < 0)
                     coef += (-alpha * 0.5 * (ci + wc[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
                 ai -= (mj * coef * F) * dxv;
-                if (lamWall) ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * r2 * F / (r2 + eta2)) * vij;
+                if (lamWall)
+                    ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * F) * Vec<D>(vi - wvNoSlip[j]);
             });
         }
         acc[i] = ai + g;
@@ -268,6 +279,7 @@ template <int D> void FluidSolver<D>::wallRates(std::size_t w) {
     const auto& x = set.position();
     const auto& v = set.vector("velocity");
     auto& drho = set.scalar("densityRate");
+    auto& vNoSlip = set.vector("noSlipVelocity");
     const auto& fx = fluid_.position();
     const auto& fv = fluid_.vector("velocity");
     const auto& fm = fluid_.scalar("mass");
@@ -275,15 +287,21 @@ template <int D> void FluidSolver<D>::wallRates(std::size_t w) {
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        double di = 0.0;
+        double di = 0.0, wsum = 0.0;
+        Vec<D> vsum = Vec<D>::Zero();
         const Vec<D> xi = x[i], vi = v[i];
         fluidCells_.forCandidates(xi, fx.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
             if (r2 >= R2) return;
             double wk, F;
             kernel_.eval(r2, wk, F);
             di += fm[j] * (vi - fv[j]).dot(dxv) * F;
+            wsum += wk;
+            vsum += wk * fv[j];
         });
         drho[i] = di;
+        // No-slip wall velocity of Adami, Hu & Adams (2012): the wall value mirrors the
+        // Shepard-averaged fluid velocity about the wall's own, so v = v_wall at the interface.
+        vNoSlip[i] = wsum > 0 ? Vec<D>(2.0 * vi - vsum / wsum) : vi;
     }
 }
 

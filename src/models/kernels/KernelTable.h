@@ -1,6 +1,9 @@
 #pragma once
-// The chosen kernel sampled once per run in s = r^2/h^2, so that the pair loops evaluate any
-// kernel (built-in or plugin) with no virtual call and no square root per pair.
+// The chosen kernel sampled once per run on a fine uniform grid in q = r/h, so that the pair
+// loops evaluate any kernel (built-in or plugin) with no virtual call per pair; linear
+// interpolation between 16384 samples is accurate to about 1e-8 of the peak values.
+
+#include <cmath>
 
 #include "models/kernels/Kernel.h"
 
@@ -19,7 +22,7 @@ public:
 
     /// W and F = (dW/dr)/r at squared distance r2 < radius2(); gradW_i = (x_i - x_j) F.
     void eval(double r2, double& w, double& f) const {
-        double u = r2 * scale_;
+        double u = std::sqrt(r2) * scale_;
         auto k = static_cast<std::size_t>(u);
         double t = u - static_cast<double>(k);
         const double* e = &table_[2 * k];
@@ -28,7 +31,7 @@ public:
     }
 
 private:
-    std::vector<double> table_; ///< interleaved (W, F) at s_k, k = 0..samples+1
+    std::vector<double> table_; ///< interleaved (W, F) at q_k, k = 0..samples+1
     double h_ = 0, radius_ = 0, radius2_ = 0, scale_ = 0;
 };
 

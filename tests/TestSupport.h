@@ -1,0 +1,70 @@
+#pragma once
+// Helpers for tests: scratch case directories copied from tutorials, with keys overridden.
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace tfsph::test {
+
+namespace fs = std::filesystem;
+
+inline std::string sourceDir() { return TFSPH_TEST_SOURCE_DIR; }
+inline std::string dataFile(const std::string& name) { return sourceDir() + "/tests/data/" + name; }
+
+/// A fresh empty directory under the build tree's test scratch area.
+inline std::string scratchDir(const std::string& name) {
+    fs::path p = fs::path(TFSPH_TEST_SCRATCH_DIR) / name;
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p.string();
+}
+
+/// Copies tutorials/<tutorial> (dictionaries only) to a scratch directory named `name`.
+inline std::string copyTutorial(const std::string& tutorial, const std::string& name) {
+    std::string dest = scratchDir(name);
+    for (const char* sub : {"system", "constant"})
+        fs::copy(fs::path(sourceDir()) / "tutorials" / tutorial / sub, fs::path(dest) / sub,
+                 fs::copy_options::recursive);
+    return dest;
+}
+
+/// Sets `dotted.key` (list entries as name[index]) of caseDir/file to the YAML `value`.
+inline void setKey(const std::string& caseDir, const std::string& file, const std::string& key,
+                   const std::string& value) {
+    std::string path = caseDir + "/" + file;
+    YAML::Node root = YAML::LoadFile(path);
+    YAML::Node node = root;
+    std::string rest = key;
+    while (true) {
+        auto dot = rest.find('.');
+        std::string part = rest.substr(0, dot);
+        auto br = part.find('[');
+        YAML::Node next;
+        if (br != std::string::npos) {
+            int idx = std::stoi(part.substr(br + 1));
+            next = node[part.substr(0, br)][idx];
+        } else {
+            next = node[part];
+        }
+        if (dot == std::string::npos) {
+            next = YAML::Load(value);
+            break;
+        }
+        node.reset(next);
+        rest = rest.substr(dot + 1);
+    }
+    std::ofstream out(path);
+    out << root << "\n";
+}
+
+/// Writes `text` to caseDir/file, creating directories.
+inline void writeFile(const std::string& caseDir, const std::string& file, const std::string& text) {
+    fs::path p = fs::path(caseDir) / file;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+}
+
+} // namespace tfsph::test

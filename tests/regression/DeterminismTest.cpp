@@ -1,0 +1,58 @@
+// Results do not depend on the OpenMP thread count: 1 and 2 threads give bitwise-identical
+// particles (every field, matched by id) after 150 dam-break steps, 2D and 3D.
+
+#include "io/Case.h"
+#include "solvers/FluidSolver.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "TestSupport.h"
+
+#include <cstring>
+#include <limits>
+
+using namespace tfsph;
+
+namespace {
+
+template <int D> std::map<Index, std::vector<double>> runWith(const std::string& dir, int threads, int steps) {
+    omp_set_num_threads(threads);
+    Case c(dir);
+    FluidSolver<D> s(c);
+    for (int k = 0; k < steps; ++k) s.advance(std::numeric_limits<double>::infinity());
+    std::map<Index, std::vector<double>> out;
+    const auto& set = s.fluid();
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        auto& row = out[set.id()[i]];
+        for (const auto& [name, f] : set.scalars()) row.push_back(f[i]);
+        for (const auto& [name, f] : set.vectors())
+            for (int d = 0; d < D; ++d) row.push_back(f[i][d]);
+    }
+    omp_set_num_threads(2);
+    return out;
+}
+
+template <int D> void expectBitwiseEqual(const std::string& dir) {
+    auto one = runWith<D>(dir, 1, 150), two = runWith<D>(dir, 2, 150);
+    ASSERT_EQ(one.size(), two.size());
+    for (const auto& [id, row] : one) {
+        const auto& other = two.at(id);
+        ASSERT_EQ(row.size(), other.size());
+        EXPECT_EQ(std::memcmp(row.data(), other.data(), row.size() * sizeof(double)), 0) << "particle " << id;
+    }
+}
+
+TEST(Determinism, OneAndTwoThreadsBitwiseIdentical2D) {
+    auto dir = test::copyTutorial("damBreak2D", "determinism2D");
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");
+    expectBitwiseEqual<2>(dir);
+}
+
+TEST(Determinism, OneAndTwoThreadsBitwiseIdentical3D) {
+    auto dir = test::copyTutorial("damBreak3D", "determinism3D");
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.0057");
+    expectBitwiseEqual<3>(dir);
+}
+
+} // namespace
