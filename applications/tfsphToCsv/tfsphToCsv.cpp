@@ -27,11 +27,8 @@ int main(int argc, char** argv) {
         [&](const AppOptions& opt) {
             namespace fs = std::filesystem;
             fs::path vtk = fs::path(opt.caseDir) / "VTK";
-            fs::path pvd = vtk / (fs::path(fs::absolute(opt.caseDir)).lexically_normal().filename().string() + ".pvd");
-            if (!fs::exists(pvd)) {
-                for (const auto& e : fs::directory_iterator(vtk))
-                    if (e.path().extension() == ".pvd") pvd = e.path();
-            }
+            const Case c(opt.caseDir);
+            const fs::path pvd = vtk / (c.name() + ".pvd");
             const PvdEntry* best = nullptr;
             auto entries = readPvd(pvd.string());
             for (const auto& e : entries) {
