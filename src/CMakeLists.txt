@@ -8,6 +8,7 @@ add_library(tfsph::tfsph ALIAS tfsph)
 target_include_directories(tfsph PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfsph>)
 target_link_libraries(tfsph
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp fmt::fmt ${CMAKE_DL_LIBS}

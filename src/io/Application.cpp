@@ -1,11 +1,14 @@
 #include "io/Application.h"
 
+#include "core/Dictionary.h"
 #include "core/Error.h"
 #include "core/Log.h"
 #include "core/Plugin.h"
 #include "core/Registry.h"
 
 #include <CLI/CLI.hpp>
+
+#include <filesystem>
 
 namespace tfsph {
 
@@ -23,6 +26,18 @@ void listModels(const std::string& category) {
             fmt::print("    {:<20} {:<60} [{}]\n", e.name, e.description, e.origin);
     }
 }
+
+namespace {
+/// -listModels also shows the models of the plugins a case's controlDict loads.
+void loadCasePlugins(const std::string& caseDir) {
+    namespace fs = std::filesystem;
+    fs::path controlDict = fs::path(caseDir) / "system/controlDict";
+    if (!fs::exists(controlDict)) return;
+    auto dict = Dictionary::fromFile(controlDict.string(), "system/controlDict");
+    loadPlugins(dict.getOr<std::vector<std::string>>("libs", {}),
+                {caseDir, (fs::path(caseDir) / "lib").string()}, dict.where("libs"));
+}
+} // namespace
 
 int runApplication(int argc, char** argv, const std::string& name, const std::string& help,
                    const std::function<void(CLI::App&)>& addOptions,
@@ -50,6 +65,7 @@ int runApplication(int argc, char** argv, const std::string& name, const std::st
     Log::instance().setQuiet(opt.quiet);
     try {
         if (opt.listModels) {
+            loadCasePlugins(opt.caseDir);
             listModels(opt.listCategory);
             return 0;
         }
