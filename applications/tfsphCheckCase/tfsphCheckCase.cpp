@@ -13,11 +13,10 @@ int main(int argc, char** argv) {
                           "Validates a tfsph case directory without running it", nullptr,
                           [](const AppOptions& opt) {
                               Case c(opt.caseDir);
-                              auto solver = makeSolver(c);
-                              RunControl control(c.controlDict());
-                              c.checkAllKeysUsed();
+                              auto prepared = prepareRun(c);
                               info("Case {} ({}): all dictionaries valid", c.name(), c.dir());
-                              for (const auto& line : sceneReport(c, *solver, control))
+                              for (const auto& line :
+                                   sceneReport(c, *prepared.solver, prepared.control))
                                   info("{}", line);
                           });
 }

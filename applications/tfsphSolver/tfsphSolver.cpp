@@ -21,10 +21,8 @@ int main(int argc, char** argv) {
         [&](const AppOptions& opt) {
             Log::instance().open((std::filesystem::path(opt.caseDir) / "log.tfsphSolver").string());
             Case c(opt.caseDir);
-            auto solver = makeSolver(c);
-            RunControl control(c.controlDict());
-            c.checkAllKeysUsed();
-            if (maxSteps >= 0) control.maxSteps = maxSteps;
-            run(c, *solver, control);
+            auto prepared = prepareRun(c);
+            if (maxSteps >= 0) prepared.control.maxSteps = maxSteps;
+            run(c, *prepared.solver, prepared.control);
         });
 }

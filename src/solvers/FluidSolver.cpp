@@ -92,6 +92,7 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         auto pts = shape->generate(ctx);
         const auto name = block.get<std::string>("name");
         if (pts.empty()) block.fail("name", fmt::format("block '{}' holds no particles (is it smaller than particleSpacing?)", name));
+        checkInsideDomain(block, name, pts);
         const bool hydro = block.get<bool>("hydrostatic");
         std::size_t n0 = fluid_.size();
         fluid_.append(pts, nextId);
@@ -109,6 +110,7 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         if (name == phaseName_) w.fail("name", "a wall set cannot take the name of a phase");
         auto pts = Registry<Shape<D>>::instance().create(w, "shape")->generate(ctx);
         if (pts.empty()) w.fail("name", fmt::format("wall set '{}' holds no particles", name));
+        checkInsideDomain(w, name, pts);
         walls_.emplace_back(name);
         addFields(walls_.back());
         walls_.back().addVector("noSlipVelocity");
@@ -158,6 +160,17 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
     maxMu_.assign(fluid_.size(), 0.0);
     checkParticles();
     checkOverlap();
+}
+
+template <int D>
+void FluidSolver<D>::checkInsideDomain(const Dictionary& block, const std::string& name,
+                                       const std::vector<Vec<D>>& pts) const {
+    for (const auto& x : pts)
+        for (int d = 0; d < D; ++d)
+            if (x[d] < grid_.lo()[d] || x[d] > grid_.hi()[d])
+                block.fail("name", fmt::format("particles of '{}' lie outside the domain (a particle at "
+                                               "({:.6g})); enlarge domain in constant/geometry",
+                                               name, fmt::join(x.data(), x.data() + D, ", ")));
 }
 
 template <int D> void FluidSolver<D>::checkOverlap() {

@@ -49,6 +49,8 @@ private:
     void wallRates(std::size_t w);
     void checkParticles() const;
     void checkOverlap();
+    void checkInsideDomain(const Dictionary& block, const std::string& name,
+                           const std::vector<Vec<D>>& pts) const;
 
     std::string phaseName_ = "water";
     std::unique_ptr<Kernel> kernelModel_;

@@ -19,6 +19,13 @@ RunControl::RunControl(const Dictionary& d)
     d.get<std::string>("application");
 }
 
+PreparedRun prepareRun(const Case& c) {
+    auto solver = makeSolver(c);
+    RunControl control(c.controlDict());
+    c.checkAllKeysUsed();
+    return {std::move(solver), control};
+}
+
 double RunSummary::stepsPerSecond() const {
     return wallSeconds > 0 ? static_cast<double>(steps) / wallSeconds : 0.0;
 }
@@ -57,7 +64,7 @@ RunSummary run(const Case& c, Solver& solver, const RunControl& control) {
     PvdCollection pvd((fs::path(c.dir()) / "VTK").string(), c.name());
     RunSummary s;
     solver.write(pvd, 0.0, s.writes++);
-    double nextWrite = control.writeInterval;
+    double nextWrite = control.writeInterval, lastWrite = 0.0;
     const double eps = 1e-9 * control.writeInterval;
     const auto start = std::chrono::steady_clock::now();
     auto lastProgress = start;
@@ -69,6 +76,7 @@ RunSummary run(const Case& c, Solver& solver, const RunControl& control) {
         ++s.steps;
         if (s.time >= nextWrite - eps) {
             solver.write(pvd, s.time, s.writes++);
+            lastWrite = s.time;
             nextWrite += control.writeInterval;
         }
         const auto now = std::chrono::steady_clock::now();
@@ -84,6 +92,7 @@ RunSummary run(const Case& c, Solver& solver, const RunControl& control) {
         }
     }
     s.wallSeconds = seconds(start, std::chrono::steady_clock::now());
+    if (s.time > lastWrite + eps) solver.write(pvd, s.time, s.writes++); // stopped by maxSteps
     Log::instance().endProgress();
     info("End: t = {:.6g} s after {} steps in {:.2f} s wall ({:.3g} particle-steps/s); {} writes to {}",
          s.time, s.steps, s.wallSeconds,

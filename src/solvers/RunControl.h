@@ -25,6 +25,13 @@ struct RunSummary {
     double stepsPerSecond() const;
 };
 
+/// Everything a run needs, read and validated from a case (unknown keys are errors).
+struct PreparedRun {
+    std::unique_ptr<Solver> solver;
+    RunControl control;
+};
+PreparedRun prepareRun(const Case& c);
+
 /// Logs the scene, then runs `solver` from t = 0 under `control`, writing VTK/<case>.pvd.
 RunSummary run(const Case& c, Solver& solver, const RunControl& control);
 

@@ -1,0 +1,117 @@
+// A corpus of broken cases (mutations of tutorials/damBreak2D): each is refused with an
+// InputError naming the file, the key (and line) and what is allowed, before any output is
+// written; the application exits 1 with the message and no signal.
+
+#include "io/Case.h"
+#include "solvers/RunControl.h"
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+
+#include <cstdlib>
+#include <functional>
+#include <sys/wait.h>
+
+using namespace tfsph;
+
+namespace {
+
+struct BrokenCase {
+    std::string name;
+    std::function<void(const std::string&)> breakIt;
+    std::vector<std::string> expected; ///< substrings of the message
+};
+
+void set(const std::string& d, const std::string& f, const std::string& k, const std::string& v) {
+    test::setKey(d, f, k, v);
+}
+
+std::vector<BrokenCase> corpus() {
+    return {
+        {"unknownModel", [](auto d) { set(d, "system/sphSchemes", "kernel.type", "Wendland"); },
+         {"system/sphSchemes:", "kernel.type", "unknown kernel 'Wendland'", "did you mean 'WendlandC2'",
+          "CubicSpline, WendlandC2"}},
+        {"negativeDensity", [](auto d) { set(d, "constant/phaseProperties", "water.rho0", "-1000"); },
+         {"constant/phaseProperties:", "water.rho0", "-1000", "> 0"}},
+        {"cflOutOfRange", [](auto d) { set(d, "system/sphSchemes", "cfl", "1.5"); },
+         {"system/sphSchemes:", "'cfl'", "(0, 1]"}},
+        {"typo", [](auto d) { set(d, "system/controlDict", "writeIntervall", "0.1"); },
+         {"system/controlDict:", "unknown key 'writeIntervall'", "did you mean 'writeInterval'"}},
+        {"wrongType", [](auto d) { set(d, "constant/geometry", "particleSpacing", "fine"); },
+         {"constant/geometry:", "particleSpacing", "expected a number", "'fine'"}},
+        {"missingRequiredKey",
+         [](auto d) { test::writeFile(d, "system/controlDict", "writeInterval: 0.01\n"); },
+         {"system/controlDict", "'endTime'", "required"}},
+        {"malformedYaml",
+         [](auto d) { test::writeFile(d, "system/sphSchemes", "kernel: {type: WendlandC2\ncfl: 0.2\n"); },
+         {"system/sphSchemes:", "malformed YAML"}},
+        {"missingFile", [](auto d) { test::fs::remove(d + "/constant/geometry"); },
+         {"constant/geometry", "cannot open"}},
+        {"emptyGeometry", [](auto d) { set(d, "constant/geometry", "blocks", "[]"); },
+         {"constant/geometry", "blocks", "no fluid particles"}},
+        {"blockOverlapsWalls",
+         [](auto d) { set(d, "constant/geometry", "blocks[0].min", "[-0.004, 0]"); },
+         {"constant/geometry", "overlaps wall set 'walls'"}},
+        {"unknownPhase", [](auto d) { set(d, "constant/geometry", "blocks[0].phase", "soil"); },
+         {"constant/geometry:", "blocks[0].phase", "unknown phase 'soil'", "water"}},
+        {"unknownShape", [](auto d) { set(d, "constant/geometry", "blocks[0].shape", "circle"); },
+         {"constant/geometry:", "unknown shape 'circle'", "box, tank"}},
+        {"wallWithoutBoundaryCondition",
+         [](auto d) { test::writeFile(d, "constant/boundaryConditions", "wall: {type: dynamic}\n"); },
+         {"constant/boundaryConditions", "'walls'", "has no boundary condition"}},
+        {"missingPluginLibrary", [](auto d) { set(d, "system/controlDict", "libs", "[libnoSuchPlugin.so]"); },
+         {"system/controlDict:", "cannot load plugin library 'libnoSuchPlugin.so'"}},
+        {"pluginWithoutSymbol",
+         [](auto d) { set(d, "system/controlDict", "libs", "[libyaml-cpp.so]"); },
+         {"system/controlDict:", "not a tfsph plugin", "tfsphPluginInfo"}},
+        {"dimensionMismatch", [](auto d) { set(d, "constant/phaseProperties", "gravity", "[0, 0, -9.81]"); },
+         {"constant/phaseProperties:", "gravity", "2 numbers"}},
+        {"blockOutsideDomain", [](auto d) { set(d, "constant/geometry", "domain.max", "[0.2, 0.25]"); },
+         {"constant/geometry", "walls", "outside the domain"}},
+        {"badDimension", [](auto d) { set(d, "constant/geometry", "dimension", "4"); },
+         {"constant/geometry:", "dimension", "2 or 3"}},
+        {"periodicTooShort",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "periodic", "[x]");
+             set(d, "constant/geometry", "domain.max", "[0.0, 0.25]");
+         },
+         {"periodic axis must be at least 3 kernel supports"}},
+    };
+}
+
+class BadInput : public ::testing::TestWithParam<BrokenCase> {};
+
+TEST_P(BadInput, IsRefusedWithFileKeyAndWhatIsAllowed) {
+    const auto& bc = GetParam();
+    auto dir = test::copyTutorial("damBreak2D", "bad_" + bc.name);
+    bc.breakIt(dir);
+    std::string message;
+    try {
+        Case c(dir);
+        prepareRun(c);
+    } catch (const InputError& e) {
+        message = e.what();
+    }
+    ASSERT_FALSE(message.empty()) << bc.name << " was accepted";
+    for (const auto& s : bc.expected) EXPECT_NE(message.find(s), std::string::npos) << "missing '" << s << "' in:\n" << message;
+    EXPECT_FALSE(test::fs::exists(dir + "/VTK")) << "no output may be written for a refused case";
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(corpus()),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(BadInputApplication, ExitsOneWithMessageAndNoSignal) {
+    auto dir = test::copyTutorial("damBreak2D", "bad_app");
+    test::setKey(dir, "constant/phaseProperties", "water.rho0", "-1");
+    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir + " > " + dir + "/out.txt 2>&1";
+    int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal";
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    std::ifstream in(dir + "/out.txt");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("constant/phaseProperties:"), std::string::npos) << text;
+    EXPECT_FALSE(test::fs::exists(dir + "/VTK"));
+}
+
+} // namespace

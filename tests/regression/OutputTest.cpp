@@ -1,0 +1,96 @@
+// Output and user experience: the solver writes VTK/<case>.pvd listing one named block per
+// phase and wall set, each .vtp readable by VTK's reader with the documented arrays (velocity
+// as a 3-vector, pressure, density, mass, id), no temporary files left behind, a log file,
+// and plain progress lines when the output is not a terminal.
+
+#include "io/VtkInput.h"
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using namespace tfsph;
+
+namespace {
+
+std::string readAll(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+TEST(Output, PvdBlocksAndArraysReadBackWithVtk) {
+    auto dir = test::copyTutorial("damBreak2D", "output");
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");
+    test::setKey(dir, "system/controlDict", "writeInterval", "0.001");
+    test::setKey(dir, "system/controlDict", "endTime", "0.002");
+    test::setKey(dir, "system/controlDict", "progressInterval", "1e-9");
+    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir + " > " + dir + "/stdout.txt 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << readAll(dir + "/stdout.txt");
+
+    auto entries = readPvd(dir + "/VTK/output.pvd");
+    std::set<std::string> names;
+    std::set<double> times;
+    for (const auto& e : entries) {
+        names.insert(e.name);
+        times.insert(e.time);
+    }
+    EXPECT_EQ(names, (std::set<std::string>{"water", "walls"}));
+    ASSERT_EQ(times.size(), 3u) << "t = 0, 0.001, 0.002";
+    EXPECT_NEAR(*times.rbegin(), 0.002, 1e-12);
+    for (const auto& e : entries) {
+        VtpData d = readVtp(dir + "/VTK/" + e.file);
+        ASSERT_GT(d.points.size(), 100u);
+        for (const char* a : {"pressure", "density", "mass", "id"}) {
+            ASSERT_TRUE(d.arrays.count(a)) << a << " in " << e.file;
+            EXPECT_EQ(d.arrays[a].first, 1);
+            EXPECT_EQ(d.arrays[a].second.size(), d.points.size());
+        }
+        ASSERT_TRUE(d.arrays.count("velocity"));
+        EXPECT_EQ(d.arrays["velocity"].first, 3);
+        if (e.name == "water") {
+            EXPECT_EQ(d.points.size(), 800u);
+            EXPECT_NEAR(d.arrays["density"].second[0], 1000.0, 20.0);
+        }
+    }
+    for (const auto& f : test::fs::recursive_directory_iterator(dir + "/VTK"))
+        EXPECT_EQ(f.path().filename().string().find(".tmp"), std::string::npos) << f.path();
+
+    const std::string log = readAll(dir + "/log.tfsphSolver");
+    EXPECT_NE(log.find("Scene: 2D"), std::string::npos);
+    EXPECT_NE(log.find("active terms"), std::string::npos);
+    EXPECT_NE(log.find("estimated dt"), std::string::npos);
+    const std::string out = readAll(dir + "/stdout.txt");
+    EXPECT_NE(out.find("ETA"), std::string::npos) << "plain progress lines off a terminal";
+    EXPECT_EQ(out.find('\r'), std::string::npos) << "no carriage returns off a terminal";
+}
+
+TEST(Output, ListModelsShowsEveryCategoryAndOrigin) {
+    auto dir = test::scratchDir("listModels");
+    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -listModels > " + dir + "/models.txt";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const std::string text = readAll(dir + "/models.txt");
+    for (const char* s : {"kernel", "WendlandC2", "CubicSpline", "eos", "Tait", "linear", "densityDiffusion",
+                          "Fourtakas", "timeIntegration", "Verlet", "Symplectic", "boundaryCondition",
+                          "dynamic", "built-in"})
+        EXPECT_NE(text.find(s), std::string::npos) << s;
+}
+
+TEST(Output, CheckCaseReportsCountsTermsAndCost) {
+    auto dir = test::copyTutorial("damBreak2D", "checkCase");
+    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphCheckCase -case " + dir + " > " + dir + "/check.txt";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const std::string text = readAll(dir + "/check.txt");
+    for (const char* s : {"all dictionaries valid", "3200 particles", "active terms", "estimated dt",
+                          "particle-steps", "min on"})
+        EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
+    EXPECT_FALSE(test::fs::exists(dir + "/VTK")) << "the checker writes no output";
+}
+
+} // namespace
