@@ -30,11 +30,14 @@ void Log::write(const std::string& line) {
         std::fputc('\n', stdout);
         std::fflush(stdout);
     }
-    if (file_) {
-        std::fputs(line.c_str(), file_);
-        std::fputc('\n', file_);
-        std::fflush(file_);
-    }
+    writeFileOnly(line);
+}
+
+void Log::writeFileOnly(const std::string& line) {
+    if (!file_) return;
+    std::fputs(line.c_str(), file_);
+    std::fputc('\n', file_);
+    std::fflush(file_);
 }
 
 void Log::progress(const std::string& line) {

@@ -15,7 +15,10 @@ public:
     void open(const std::string& path);
     void setQuiet(bool quiet) { quiet_ = quiet; }
     void write(const std::string& line);
-    /// The progress line: overwritten in place on a terminal, not copied to the log file.
+    /// To the log file only (messages already shown on the terminal by other means).
+    void writeFileOnly(const std::string& line);
+    /// The progress line: overwritten in place on a terminal (and then not copied to the log
+    /// file); a plain line in both when the output is not a terminal.
     void progress(const std::string& line);
     void endProgress();
     bool terminal() const { return terminal_; }

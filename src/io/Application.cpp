@@ -77,7 +77,7 @@ int runApplication(int argc, char** argv, const std::string& name, const std::st
         return 1;
     } catch (const RunError& e) {
         Log::instance().endProgress();
-        info("{}: run error: {}", name, e.what());
+        Log::instance().writeFileOnly(fmt::format("{}: run error: {}", name, e.what()));
         fmt::print(stderr, "{}: run error: {}\n", name, e.what());
         return 2;
     } catch (const std::exception& e) {

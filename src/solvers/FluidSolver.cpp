@@ -46,7 +46,6 @@ template <int D> void FluidSolver<D>::readSchemes(const Dictionary& schemes) {
     Dictionary integ = schemes.sub("timeIntegration");
     integrator_ = Registry<Integrator<D>>::instance().create(integ);
     integratorName_ = integ.get<std::string>("type");
-    evaluationsPerStep_ = integratorName_ == "Symplectic" ? 2 : 1;
     Dictionary avDict = schemes.sub("artificialViscosity");
     av_ = Registry<ArtificialViscosity>::instance().create(avDict)->coefficients();
     avName_ = avDict.get<std::string>("type");
@@ -128,6 +127,7 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
     const double g = gravity_.norm();
     const Vec<D> up = g > 0 ? Vec<D>(-gravity_ / g) : Vec<D>::Zero();
     double tankSurface = -std::numeric_limits<double>::infinity();
+    const double p0 = eos_->pressure(eos_->rho0()); // background pressure of the EOS (0 for Tait)
     auto& rho = fluid_.scalar("density");
     const auto& x = fluid_.position();
     for (std::size_t b = 0; b < blockRanges.size(); ++b) {
@@ -137,14 +137,14 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         const bool hydro = std::isinf(surfaces[b]) && g > 0;
         if (hydro) tankSurface = std::max(tankSurface, surface);
         for (std::size_t i = b0; i < b1; ++i)
-            rho[i] = hydro ? eos_->density(eos_->rho0() * g * (surface - x[i].dot(up))) : eos_->rho0();
+            rho[i] = hydro ? eos_->density(p0 + eos_->rho0() * g * (surface - x[i].dot(up))) : eos_->rho0();
     }
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         auto& wr = walls_[w].scalar("density");
         const auto& wx = walls_[w].position();
         for (std::size_t i = 0; i < wr.size(); ++i) {
             double depth = std::isinf(tankSurface) ? 0.0 : std::max(0.0, tankSurface - wx[i].dot(up));
-            wr[i] = eos_->density(eos_->rho0() * g * depth);
+            wr[i] = eos_->density(p0 + eos_->rho0() * g * depth);
         }
     }
     // Mass consistent with the lattice: m = rho dx^D, so that V = m / rho = dx^D exactly and the
@@ -360,13 +360,19 @@ template <int D> void FluidSolver<D>::stateChanged() {
 }
 
 template <int D> void FluidSolver<D>::checkParticles() const {
-    const auto& x = fluid_.position();
-    const auto& rho = fluid_.scalar("density");
+    checkSet(fluid_, "phase");
+    for (const auto& w : walls_) checkSet(w, "wall set");
+}
+
+template <int D> void FluidSolver<D>::checkSet(const ParticleSet<D>& set, const char* kind) const {
+    const auto& x = set.position();
+    const auto& v = set.vector("velocity");
+    const auto& rho = set.scalar("density");
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     std::ptrdiff_t bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        bool ok = std::isfinite(rho[i]) && rho[i] > 0;
+        bool ok = std::isfinite(rho[i]) && rho[i] > 0 && v[i].allFinite();
         for (int d = 0; d < D; ++d)
             ok = ok && std::isfinite(x[i][d]) &&
                  (grid_.periodic(d) || (x[i][d] >= grid_.lo()[d] && x[i][d] <= grid_.hi()[d]));
@@ -374,11 +380,11 @@ template <int D> void FluidSolver<D>::checkParticles() const {
     }
     if (bad == n) return;
     const auto& xi = x[bad];
-    runError("particle id {} of phase '{}' at ({:.6g}) with density {:.6g} {}", fluid_.id()[bad],
-             fluid_.name(), fmt::join(xi.data(), xi.data() + D, ", "), rho[bad],
-             std::isfinite(rho[bad]) && rho[bad] > 0 && xi.allFinite()
-                 ? "left the domain (constant/geometry: domain)"
-                 : "is not finite: the run is unstable (reduce cfl in system/sphSchemes or check the case)");
+    const bool finite = std::isfinite(rho[bad]) && rho[bad] > 0 && xi.allFinite() && v[bad].allFinite();
+    runError("particle id {} of {} '{}' at ({:.6g}) with density {:.6g} {}", set.id()[bad], kind,
+             set.name(), fmt::join(xi.data(), xi.data() + D, ", "), rho[bad],
+             finite ? "left the domain (constant/geometry: domain)"
+                    : "is not finite: the run is unstable (reduce cfl in system/sphSchemes or check the case)");
 }
 
 template <int D> double FluidSolver<D>::advance(double dtMax) {

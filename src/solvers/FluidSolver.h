@@ -26,7 +26,7 @@ public:
     std::vector<BlockCount> blocks() const override;
     std::vector<std::string> describe() const override;
     double estimatedTimeStep() const override;
-    int rateEvaluationsPerStep() const override { return evaluationsPerStep_; }
+    int rateEvaluationsPerStep() const override { return integrator_->rateEvaluationsPerStep(); }
 
     std::vector<IntegratedSet<D>> integratedSets() override;
     void computeRates() override;
@@ -48,6 +48,7 @@ private:
     template <bool AV, bool LAM, bool DIFF> void fluidRates();
     void wallRates(std::size_t w);
     void checkParticles() const;
+    void checkSet(const ParticleSet<D>& set, const char* kind) const;
     void checkOverlap();
     void checkInsideDomain(const Dictionary& block, const std::string& name,
                            const std::vector<Vec<D>>& pts) const;
@@ -63,7 +64,6 @@ private:
     double dx_ = 0.0, hdx_ = 0.0, cfl_ = 0.2;
     Vec<D> gravity_ = Vec<D>::Zero();
     std::unique_ptr<Integrator<D>> integrator_;
-    int evaluationsPerStep_ = 1;
 
     Grid<D> grid_;
     ParticleSet<D> fluid_{"water"};

@@ -16,7 +16,7 @@ RunControl::RunControl(const Dictionary& d)
       writeInterval(d.get<double>("writeInterval", allowed::positive())),
       maxSteps(d.get<int>("maxSteps", allowed::atLeast(0))),
       progressInterval(d.get<double>("progressInterval", allowed::positive())) {
-    d.get<std::string>("application");
+    d.get<std::string>("application", allowed::oneOf({"tfsphSolver"}));
 }
 
 PreparedRun prepareRun(const Case& c) {

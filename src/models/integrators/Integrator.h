@@ -35,6 +35,8 @@ public:
     virtual ~Integrator() = default;
     /// Adds the fields the scheme keeps between steps.
     virtual void prepare(IntegrationSystem<D>& system) = 0;
+    /// Rate evaluations (pair-loop passes) per step, for cost estimates.
+    virtual int rateEvaluationsPerStep() const = 0;
     /// Advances one step of at most `dtMax`; returns the step taken.
     virtual double advance(IntegrationSystem<D>& system, double dtMax) = 0;
 };

@@ -11,6 +11,7 @@ template <int D> class SymplecticIntegrator final : public Integrator<D> {
 public:
     explicit SymplecticIntegrator(const Dictionary&) {}
     void prepare(IntegrationSystem<D>& system) override;
+    int rateEvaluationsPerStep() const override { return 2; }
     double advance(IntegrationSystem<D>& system, double dtMax) override;
 };
 

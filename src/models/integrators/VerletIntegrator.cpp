@@ -24,7 +24,8 @@ template <int D> void VerletIntegrator<D>::prepare(IntegrationSystem<D>& system)
 template <int D> double VerletIntegrator<D>::advance(IntegrationSystem<D>& system, double dtMax) {
     system.computeRates();
     const double dt = std::min(system.stableTimeStep(), dtMax);
-    const bool euler = (++step_ % eulerEvery_) == 0;
+    // The first step has no previous state to leap from, so it is an Euler step too.
+    const bool euler = step_++ % eulerEvery_ == 0;
     // Leapfrog over two steps from the previous values, or one Euler step from the current.
     const double span = euler ? dt : 2.0 * dt;
     for (auto& s : system.integratedSets()) {
