@@ -11,8 +11,12 @@ namespace tfsph::test {
 
 namespace fs = std::filesystem;
 
-inline std::string sourceDir() { return TFSPH_TEST_SOURCE_DIR; }
-inline std::string dataFile(const std::string& name) { return sourceDir() + "/tests/data/" + name; }
+inline std::string sourceDir() {
+    return TFSPH_TEST_SOURCE_DIR;
+}
+inline std::string dataFile(const std::string& name) {
+    return sourceDir() + "/tests/data/" + name;
+}
 
 /// A fresh empty directory under the build tree's test scratch area.
 inline std::string scratchDir(const std::string& name) {
@@ -61,7 +65,8 @@ inline void setKey(const std::string& caseDir, const std::string& file, const st
 }
 
 /// Writes `text` to caseDir/file, creating directories.
-inline void writeFile(const std::string& caseDir, const std::string& file, const std::string& text) {
+inline void writeFile(const std::string& caseDir, const std::string& file,
+                      const std::string& text) {
     fs::path p = fs::path(caseDir) / file;
     fs::create_directories(p.parent_path());
     std::ofstream(p) << text;

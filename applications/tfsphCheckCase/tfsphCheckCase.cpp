@@ -9,14 +9,13 @@
 
 int main(int argc, char** argv) {
     using namespace tfsph;
-    return runApplication(argc, argv, "tfsphCheckCase",
-                          "Validates a tfsph case directory without running it", nullptr,
-                          [](const AppOptions& opt) {
-                              Case c(opt.caseDir);
-                              auto prepared = prepareRun(c);
-                              info("Case {} ({}): all dictionaries valid", c.name(), c.dir());
-                              for (const auto& line :
-                                   sceneReport(c, *prepared.solver, prepared.control))
-                                  info("{}", line);
-                          });
+    return runApplication(
+        argc, argv, "tfsphCheckCase", "Validates a tfsph case directory without running it",
+        nullptr, [](const AppOptions& opt) {
+            Case c(opt.caseDir);
+            auto prepared = prepareRun(c);
+            info("Case {} ({}): all dictionaries valid", c.name(), c.dir());
+            for (const auto& line : sceneReport(c, *prepared.solver, prepared.control))
+                info("{}", line);
+        });
 }

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
     return runApplication(
         argc, argv, "tfsphSolver", "tfsph two-fluid SPH solver: runs a case directory",
         [&](CLI::App& app) {
-            app.add_option("--maxSteps", maxSteps, "stop after this many steps (overrides controlDict)");
+            app.add_option("--maxSteps", maxSteps,
+                           "stop after this many steps (overrides controlDict)");
         },
         [&](const AppOptions& opt) {
             Log::instance().open((std::filesystem::path(opt.caseDir) / "log.tfsphSolver").string());

@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
             info("Wrote {} ({} times)", out, t.size());
             if (!data.empty()) {
                 auto s = scoreFront(nd, readMartinMoyce(data));
-                info("Martin & Moyce (1952): RMS relative error {:.2f} % with no shift, {:.2f} % with "
+                info("Martin & Moyce (1952): RMS relative error {:.2f} % with no shift, {:.2f} % "
+                     "with "
                      "shift dT = {:.3f} ({} points, 0.84 <= T <= 3.0); acceptance 10 % / 5 %",
                      100 * s.rmsNoShift, 100 * s.rmsShifted, s.shift, s.points);
             }

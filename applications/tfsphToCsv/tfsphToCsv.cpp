@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
         [&](CLI::App& app) {
             app.add_option("--block", block, "block (phase or wall set)")->capture_default_str();
             app.add_option("--time", time, "write time to export (default: the latest)");
-            app.add_option("--output", output, "CSV file (default: postProcessing/<block>_<time>.csv)");
+            app.add_option("--output", output,
+                           "CSV file (default: postProcessing/<block>_<time>.csv)");
         },
         [&](const AppOptions& opt) {
             namespace fs = std::filesystem;
@@ -33,8 +34,9 @@ int main(int argc, char** argv) {
             auto entries = readPvd(pvd.string());
             for (const auto& e : entries) {
                 if (e.name != block) continue;
-                if (!best || (std::isinf(time) ? e.time >= best->time
-                                               : std::abs(e.time - time) < std::abs(best->time - time)))
+                if (!best ||
+                    (std::isinf(time) ? e.time >= best->time
+                                      : std::abs(e.time - time) < std::abs(best->time - time)))
                     best = &e;
             }
             if (!best) inputError("{}: no block '{}' in the collection", pvd.string(), block);
@@ -45,16 +47,21 @@ int main(int argc, char** argv) {
                     csv += a.first == 1 ? "," + name : fmt::format(",{}_{}", name, c);
             csv += "\n";
             for (std::size_t i = 0; i < d.points.size(); ++i) {
-                csv += fmt::format("{:.9g},{:.9g},{:.9g}", d.points[i][0], d.points[i][1], d.points[i][2]);
+                csv += fmt::format("{:.9g},{:.9g},{:.9g}", d.points[i][0], d.points[i][1],
+                                   d.points[i][2]);
                 for (const auto& [name, a] : d.arrays)
-                    for (int c = 0; c < a.first; ++c) csv += fmt::format(",{:.9g}", a.second[i * a.first + c]);
+                    for (int c = 0; c < a.first; ++c)
+                        csv += fmt::format(",{:.9g}", a.second[i * a.first + c]);
                 csv += "\n";
             }
             if (output.empty()) {
                 fs::create_directories(fs::path(opt.caseDir) / "postProcessing");
-                output = (fs::path(opt.caseDir) / "postProcessing" / fmt::format("{}_{:.6g}.csv", block, best->time)).string();
+                output = (fs::path(opt.caseDir) / "postProcessing" /
+                          fmt::format("{}_{:.6g}.csv", block, best->time))
+                             .string();
             }
             writeFileAtomically(output, csv);
-            info("Wrote {} (block {}, t = {} s, {} particles)", output, block, best->time, d.points.size());
+            info("Wrote {} (block {}, t = {} s, {} particles)", output, block, best->time,
+                 d.points.size());
         });
 }

@@ -51,8 +51,10 @@ public:
     void wrap(Vec<D>& x) const {
         for (int d = 0; d < D; ++d)
             if (periodic_[d]) {
-                if (x[d] < lo_[d]) x[d] += length_[d];
-                else if (x[d] >= hi_[d]) x[d] -= length_[d];
+                if (x[d] < lo_[d])
+                    x[d] += length_[d];
+                else if (x[d] >= hi_[d])
+                    x[d] -= length_[d];
             }
     }
 
@@ -121,8 +123,10 @@ private:
         for (int ox = -1; ox <= 1; ++ox) {
             int cx = c[0] + ox;
             Vec<D> s = shift;
-            if (cx < 0) cx += g.count(0), s[0] = -g.length(0);
-            else if (cx >= g.count(0)) cx -= g.count(0), s[0] = g.length(0);
+            if (cx < 0)
+                cx += g.count(0), s[0] = -g.length(0);
+            else if (cx >= g.count(0))
+                cx -= g.count(0), s[0] = g.length(0);
             visitRange(xi, xj, start_[rowBase + cx], start_[rowBase + cx + 1], s, f);
         }
     }

@@ -17,7 +17,8 @@ std::string Defaults::etcDir() {
     if (const char* env = std::getenv("TFSPH_ETC")) return env;
     Dl_info info;
     if (dladdr(reinterpret_cast<void*>(&Defaults::etcDir), &info) && info.dli_fname) {
-        fs::path installed = fs::path(info.dli_fname).parent_path().parent_path() / "share/tfsph/etc";
+        fs::path installed =
+            fs::path(info.dli_fname).parent_path().parent_path() / "share/tfsph/etc";
         if (fs::exists(installed / "defaults")) return installed.string();
     }
     if (fs::exists(fs::path(TFSPH_SOURCE_ETC) / "defaults")) return TFSPH_SOURCE_ETC;
@@ -45,7 +46,9 @@ YAML::Node loadDefaults(const std::string& name) {
 }
 } // namespace
 
-YAML::Node Defaults::dictionary(const std::string& name) { return loadDefaults(name); }
+YAML::Node Defaults::dictionary(const std::string& name) {
+    return loadDefaults(name);
+}
 
 YAML::Node Defaults::model(const std::string& category, const std::string& name) {
     const YAML::Node models = loadDefaults("models");

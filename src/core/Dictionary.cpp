@@ -15,10 +15,9 @@ Allowed<double> nonNegative() {
 }
 Allowed<double> range(double lo, double hi, bool loOpen, bool hiOpen) {
     std::string text = fmt::format("{}{}, {}{}", loOpen ? "(" : "[", lo, hi, hiOpen ? ")" : "]");
-    return {[=](const double& v) {
-                return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
-            },
-            text};
+    return {
+        [=](const double& v) { return (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi); },
+        text};
 }
 Allowed<int> atLeast(int lo) {
     return {[lo](const int& v) { return v >= lo; }, fmt::format(">= {}", lo)};
@@ -32,12 +31,24 @@ Allowed<std::string> oneOf(std::vector<std::string> names) {
 }
 } // namespace allowed
 
-std::string typeName(const std::string*) { return "a string"; }
-std::string typeName(const double*) { return "a number"; }
-std::string typeName(const int*) { return "an integer"; }
-std::string typeName(const bool*) { return "true or false"; }
-std::string typeName(const std::vector<std::string>*) { return "a list of strings"; }
-std::string typeName(const std::vector<double>*) { return "a list of numbers"; }
+std::string typeName(const std::string*) {
+    return "a string";
+}
+std::string typeName(const double*) {
+    return "a number";
+}
+std::string typeName(const int*) {
+    return "an integer";
+}
+std::string typeName(const bool*) {
+    return "true or false";
+}
+std::string typeName(const std::vector<std::string>*) {
+    return "a list of strings";
+}
+std::string typeName(const std::vector<double>*) {
+    return "a list of numbers";
+}
 
 namespace {
 YAML::Node parseOrThrow(const std::string& text, const std::string& displayName) {
@@ -45,8 +56,8 @@ YAML::Node parseOrThrow(const std::string& text, const std::string& displayName)
     try {
         root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
-        inputError("{}:{}:{}: malformed YAML: {}", displayName, e.mark.line + 1,
-                   e.mark.column + 1, e.msg);
+        inputError("{}:{}:{}: malformed YAML: {}", displayName, e.mark.line + 1, e.mark.column + 1,
+                   e.msg);
     }
     if (root.IsNull() || !root.IsDefined()) return YAML::Node(YAML::NodeType::Map);
     if (!root.IsMap())
@@ -108,7 +119,9 @@ std::string Dictionary::path(const std::string& key) const {
     return prefix_.empty() ? key : prefix_ + "." + key;
 }
 
-void Dictionary::markUsed(const std::string& key) const { shared_->used.insert(path(key)); }
+void Dictionary::markUsed(const std::string& key) const {
+    shared_->used.insert(path(key));
+}
 
 std::string Dictionary::where(const std::string& key) const {
     YAML::Mark mark = node_.Mark();
@@ -129,9 +142,11 @@ Dictionary Dictionary::sub(const std::string& key) const {
     const YAML::Node& d = defaults_;
     YAML::Node subDefaults =
         (d.IsMap() && d[key].IsDefined() && d[key].IsMap()) ? d[key] : YAML::Node();
-    if (!n) return Dictionary(YAML::Node(YAML::NodeType::Map), subDefaults, file_, path(key), shared_);
+    if (!n)
+        return Dictionary(YAML::Node(YAML::NodeType::Map), subDefaults, file_, path(key), shared_);
     if (!n.IsMap()) fail(key, "expected a sub-dictionary of 'key: value' entries");
-    if (fromDefaults) return Dictionary(YAML::Node(YAML::NodeType::Map), n, file_, path(key), shared_);
+    if (fromDefaults)
+        return Dictionary(YAML::Node(YAML::NodeType::Map), n, file_, path(key), shared_);
     return Dictionary(n, subDefaults, file_, path(key), shared_);
 }
 
@@ -145,8 +160,8 @@ std::vector<Dictionary> Dictionary::list(const std::string& key, YAML::Node entr
         if (!n[i].IsMap())
             inputError("{}:{}: key '{}[{}]': expected a dictionary", file_, n[i].Mark().line + 1,
                        path(key), i);
-        out.push_back(Dictionary(n[i], entryDefaults, file_, fmt::format("{}[{}]", path(key), i),
-                                 shared_));
+        out.push_back(
+            Dictionary(n[i], entryDefaults, file_, fmt::format("{}[{}]", path(key), i), shared_));
     }
     return out;
 }
@@ -171,12 +186,14 @@ void Dictionary::checkNode(const YAML::Node& node, const std::string& prefix,
             for (const auto& u : shared_->used) {
                 auto dot = u.rfind('.');
                 std::string parent = dot == std::string::npos ? "" : u.substr(0, dot);
-                if (parent == prefix) siblings.push_back(dot == std::string::npos ? u : u.substr(dot + 1));
+                if (parent == prefix)
+                    siblings.push_back(dot == std::string::npos ? u : u.substr(dot + 1));
             }
             std::string hint = closest(key, siblings);
             unknown.push_back(fmt::format("{}:{}:{}: unknown key '{}'{}", file_,
                                           kv.first.Mark().line + 1, kv.first.Mark().column + 1,
-                                          full, hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+                                          full,
+                                          hint.empty() ? "" : "; did you mean '" + hint + "'?"));
         } else {
             checkNode(kv.second, full, unknown);
         }
@@ -187,7 +204,8 @@ void Dictionary::checkAllKeysUsed() const {
     std::vector<std::string> unknown;
     checkNode(shared_->root, "", unknown);
     if (!unknown.empty())
-        inputError("{}\n(a key that is not read is a typo or belongs elsewhere; see docs/caseReference.md)",
+        inputError("{}\n(a key that is not read is a typo or belongs elsewhere; see "
+                   "docs/caseReference.md)",
                    fmt::join(unknown, "\n"));
 }
 
@@ -197,8 +215,9 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     for (std::size_t i = 1; i <= a.size(); ++i) {
         cur[0] = i;
         for (std::size_t j = 1; j <= b.size(); ++j)
-            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1,
-                               prev[j - 1] + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1)});
+            cur[j] = std::min(
+                {prev[j] + 1, cur[j - 1] + 1,
+                 prev[j - 1] + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1)});
         std::swap(prev, cur);
     }
     return prev[b.size()];

@@ -101,8 +101,8 @@ template <class T> T Dictionary::convert(const YAML::Node& n, const std::string&
         return n.as<T>();
     } catch (const YAML::Exception&) {
         std::string shown = n.IsScalar() ? "'" + n.Scalar() + "'" : "a non-scalar value";
-        fail(key, fmt::format("expected {}, found {}", typeName(static_cast<const T*>(nullptr)),
-                              shown));
+        fail(key,
+             fmt::format("expected {}, found {}", typeName(static_cast<const T*>(nullptr)), shown));
     }
 }
 
@@ -134,8 +134,8 @@ template <class T> T Dictionary::getOr(const std::string& key, const T& fallback
 template <int D> Vec<D> Dictionary::getVec(const std::string& key) const {
     auto v = get<std::vector<double>>(key);
     if (static_cast<int>(v.size()) != D)
-        fail(key, fmt::format("expected a vector of {} numbers ({}D case), found {}", D, D,
-                              v.size()));
+        fail(key,
+             fmt::format("expected a vector of {} numbers ({}D case), found {}", D, D, v.size()));
     Vec<D> out;
     for (int d = 0; d < D; ++d) out[d] = v[d];
     return out;

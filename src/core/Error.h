@@ -24,8 +24,7 @@ template <class... Args>
     throw InputError(fmt::format(f, std::forward<Args>(args)...));
 }
 
-template <class... Args>
-[[noreturn]] void runError(fmt::format_string<Args...> f, Args&&... args) {
+template <class... Args> [[noreturn]] void runError(fmt::format_string<Args...> f, Args&&... args) {
     throw RunError(fmt::format(f, std::forward<Args>(args)...));
 }
 

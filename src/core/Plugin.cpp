@@ -11,10 +11,14 @@ namespace tfsph {
 
 namespace fs = std::filesystem;
 
-const char* version() { return TFSPH_BUILT_AGAINST_VERSION; }
+const char* version() {
+    return TFSPH_BUILT_AGAINST_VERSION;
+}
 
 namespace {
-std::string minorOf(const std::string& v) { return v.substr(0, v.rfind('.')); }
+std::string minorOf(const std::string& v) {
+    return v.substr(0, v.rfind('.'));
+}
 
 std::string resolve(const std::string& lib, const std::vector<std::string>& searchDirs) {
     if (fs::path(lib).is_absolute()) return lib;

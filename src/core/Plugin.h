@@ -35,9 +35,9 @@ std::vector<LoadedPlugin> loadPlugins(const std::vector<std::string>& libs,
 
 } // namespace tfsph
 
-#define TFSPH_PLUGIN(name, version, author, description)                                        \
-    extern "C" const ::tfsph::PluginInfo* tfsphPluginInfo() {                                   \
-        static const ::tfsph::PluginInfo info{name, version, author, description,               \
-                                              TFSPH_BUILT_AGAINST_VERSION};                      \
-        return &info;                                                                           \
+#define TFSPH_PLUGIN(name, version, author, description)                                           \
+    extern "C" const ::tfsph::PluginInfo* tfsphPluginInfo() {                                      \
+        static const ::tfsph::PluginInfo info{name, version, author, description,                  \
+                                              TFSPH_BUILT_AGAINST_VERSION};                        \
+        return &info;                                                                              \
     }

@@ -51,9 +51,10 @@ public:
         auto it = entries_.find(name);
         if (it != entries_.end())
             fmt::print(stderr, "Warning: {} '{}' from {} overrides the one from {}\n",
-                       Base::category(), name, RegistryIndex::currentOrigin(), it->second.info.origin);
-        entries_[name] = Entry{std::move(factory),
-                               {name, description, RegistryIndex::currentOrigin()}};
+                       Base::category(), name, RegistryIndex::currentOrigin(),
+                       it->second.info.origin);
+        entries_[name] =
+            Entry{std::move(factory), {name, description, RegistryIndex::currentOrigin()}};
         return true;
     }
 
@@ -77,12 +78,11 @@ public:
         auto it = entries_.find(name);
         if (it == entries_.end()) {
             std::string hint = closest(name, names());
-            dict.fail(key,
-                      fmt::format("unknown {} '{}'{}; valid names: {}. A model from a plugin "
-                                  "needs its library in 'libs' of system/controlDict",
-                                  Base::category(), name,
-                                  hint.empty() ? "" : " (did you mean '" + hint + "'?)",
-                                  fmt::join(names(), ", ")));
+            dict.fail(key, fmt::format("unknown {} '{}'{}; valid names: {}. A model from a plugin "
+                                       "needs its library in 'libs' of system/controlDict",
+                                       Base::category(), name,
+                                       hint.empty() ? "" : " (did you mean '" + hint + "'?)",
+                                       fmt::join(names(), ", ")));
         }
         return it->second.make(dict.withDefaults(Defaults::model(Base::category(), name)));
     }
@@ -104,31 +104,31 @@ private:
 #define TFSPH_CAT(a, b) TFSPH_CAT_(a, b)
 
 /// Registers `Derived` (constructible from a Dictionary) in the table of `Base`.
-#define TFSPH_REGISTER(Base, Derived, name, description)                                         \
-    namespace {                                                                                \
-    const bool TFSPH_CAT(tfsphRegistered_, __LINE__) = ::tfsph::Registry<Base>::instance().add(  \
-        name,                                                                                  \
-        [](const ::tfsph::Dictionary& d) -> std::unique_ptr<Base> {                            \
-            return std::make_unique<Derived>(d);                                               \
-        },                                                                                     \
-        description);                                                                          \
+#define TFSPH_REGISTER(Base, Derived, name, description)                                           \
+    namespace {                                                                                    \
+    const bool TFSPH_CAT(tfsphRegistered_, __LINE__) = ::tfsph::Registry<Base>::instance().add(    \
+        name,                                                                                      \
+        [](const ::tfsph::Dictionary& d) -> std::unique_ptr<Base> {                                \
+            return std::make_unique<Derived>(d);                                                   \
+        },                                                                                         \
+        description);                                                                              \
     }
 
 /// Registers `Derived<2>` and `Derived<3>` in the tables of `Base<2>` and `Base<3>`.
-#define TFSPH_REGISTER_DIM(Base, Derived, name, description)                                     \
-    namespace {                                                                                \
-    const bool TFSPH_CAT(tfsphRegistered2_, __LINE__) =                                          \
-        ::tfsph::Registry<Base<2>>::instance().add(                                            \
-            name,                                                                              \
-            [](const ::tfsph::Dictionary& d) -> std::unique_ptr<Base<2>> {                     \
-                return std::make_unique<Derived<2>>(d);                                        \
-            },                                                                                 \
-            description);                                                                      \
-    const bool TFSPH_CAT(tfsphRegistered3_, __LINE__) =                                          \
-        ::tfsph::Registry<Base<3>>::instance().add(                                            \
-            name,                                                                              \
-            [](const ::tfsph::Dictionary& d) -> std::unique_ptr<Base<3>> {                     \
-                return std::make_unique<Derived<3>>(d);                                        \
-            },                                                                                 \
-            description);                                                                      \
+#define TFSPH_REGISTER_DIM(Base, Derived, name, description)                                       \
+    namespace {                                                                                    \
+    const bool                                                                                     \
+        TFSPH_CAT(tfsphRegistered2_, __LINE__) = ::tfsph::Registry<Base<2>>::instance().add(       \
+            name,                                                                                  \
+            [](const ::tfsph::Dictionary& d) -> std::unique_ptr<Base<2>> {                         \
+                return std::make_unique<Derived<2>>(d);                                            \
+            },                                                                                     \
+            description);                                                                          \
+    const bool                                                                                     \
+        TFSPH_CAT(tfsphRegistered3_, __LINE__) = ::tfsph::Registry<Base<3>>::instance().add(       \
+            name,                                                                                  \
+            [](const ::tfsph::Dictionary& d) -> std::unique_ptr<Base<3>> {                         \
+                return std::make_unique<Derived<3>>(d);                                            \
+            },                                                                                     \
+            description);                                                                          \
     }

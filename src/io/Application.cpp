@@ -17,7 +17,8 @@ void listModels(const std::string& category) {
     if (!category.empty() && !all.count(category)) {
         std::vector<std::string> names;
         for (const auto& kv : all) names.push_back(kv.first);
-        inputError("-listModels: unknown category '{}'; categories: {}", category, fmt::join(names, ", "));
+        inputError("-listModels: unknown category '{}'; categories: {}", category,
+                   fmt::join(names, ", "));
     }
     for (const auto& [cat, entries] : all) {
         if (!category.empty() && cat != category) continue;

@@ -25,7 +25,9 @@ Dictionary Case::load(const std::string& rel, const std::string& defaultsName) c
     return Dictionary::fromFile(path(rel), rel, Defaults::dictionary(defaultsName));
 }
 
-std::string Case::path(const std::string& rel) const { return (fs::path(dir_) / rel).string(); }
+std::string Case::path(const std::string& rel) const {
+    return (fs::path(dir_) / rel).string();
+}
 
 Case::Case(const std::string& dir)
     : dir_(existingDirectory(dir)), name_(caseName(dir)),
@@ -35,13 +37,13 @@ Case::Case(const std::string& dir)
       geometry_(load("constant/geometry", "geometry")),
       boundaryConditions_(load("constant/boundaryConditions", "boundaryConditions")) {
     auto libs = controlDict_.get<std::vector<std::string>>("libs");
-    plugins_ = loadPlugins(libs, {dir_, (fs::path(dir_) / "lib").string()},
-                           controlDict_.where("libs"));
+    plugins_ =
+        loadPlugins(libs, {dir_, (fs::path(dir_) / "lib").string()}, controlDict_.where("libs"));
     for (const auto& p : plugins_)
         info("Loaded plugin {} {} ({}) by {}: {}", p.info.name, p.info.version, p.path,
              p.info.author, p.info.description);
-    dimension_ = geometry_.get<int>("dimension", {[](const int& d) { return d == 2 || d == 3; },
-                                                  "2 or 3"});
+    dimension_ =
+        geometry_.get<int>("dimension", {[](const int& d) { return d == 2 || d == 3; }, "2 or 3"});
 }
 
 void Case::checkAllKeysUsed() const {

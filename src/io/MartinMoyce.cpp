@@ -40,7 +40,8 @@ std::vector<FrontPoint> nondimensionalFront(const std::vector<double>& t,
 namespace {
 /// Linear interpolation of Z at T; NaN outside the simulated range.
 double zAt(const std::vector<FrontPoint>& s, double T) {
-    if (s.empty() || T < s.front().T || T > s.back().T) return std::numeric_limits<double>::quiet_NaN();
+    if (s.empty() || T < s.front().T || T > s.back().T)
+        return std::numeric_limits<double>::quiet_NaN();
     for (std::size_t k = 1; k < s.size(); ++k)
         if (T <= s[k].T) {
             double w = (T - s[k - 1].T) / (s[k].T - s[k - 1].T);

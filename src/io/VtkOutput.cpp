@@ -113,7 +113,9 @@ PvdCollection::PvdCollection(std::string dir, std::string caseName)
     fs::create_directories(dir_);
 }
 
-std::string PvdCollection::pvdPath() const { return (fs::path(dir_) / (caseName_ + ".pvd")).string(); }
+std::string PvdCollection::pvdPath() const {
+    return (fs::path(dir_) / (caseName_ + ".pvd")).string();
+}
 
 void PvdCollection::add(double time,
                         const std::vector<std::pair<std::string, std::string>>& blocks) {
@@ -127,8 +129,9 @@ void PvdCollection::write() const {
                        "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
                        "  <Collection>\n";
     for (const auto& e : entries_)
-        text += fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"{}\" name=\"{}\" file=\"{}\"/>\n",
-                            e.time, e.part, e.name, e.file);
+        text +=
+            fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"{}\" name=\"{}\" file=\"{}\"/>\n",
+                        e.time, e.part, e.name, e.file);
     text += "  </Collection>\n</VTKFile>\n";
     writeFileAtomically(pvdPath(), text);
 }

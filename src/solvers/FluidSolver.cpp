@@ -72,7 +72,8 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
     for (const auto& a : bcs.get<std::vector<std::string>>("periodic")) {
         auto it = std::find(axes.begin(), axes.begin() + D, a);
         if (it == axes.begin() + D)
-            bcs.fail("periodic", fmt::format("unknown axis '{}'; allowed: x, y{}", a, D == 3 ? ", z" : ""));
+            bcs.fail("periodic",
+                     fmt::format("unknown axis '{}'; allowed: x, y{}", a, D == 3 ? ", z" : ""));
         periodic[it - axes.begin()] = true;
     }
     grid_ = Grid<D>(domain.getVec<D>("min"), domain.getVec<D>("max"), kernel_.supportRadius(),
@@ -86,11 +87,16 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
     for (const auto& block : geometry.list("blocks", geometryDefaults["blockEntry"])) {
         auto phase = block.get<std::string>("phase");
         if (phase != phaseName_)
-            block.fail("phase", fmt::format("unknown phase '{}'; phases of this case: {}", phase, phaseName_));
+            block.fail("phase", fmt::format("unknown phase '{}'; phases of this case: {}", phase,
+                                            phaseName_));
         auto shape = Registry<Shape<D>>::instance().create(block, "shape");
         auto pts = shape->generate(ctx);
         const auto name = block.get<std::string>("name");
-        if (pts.empty()) block.fail("name", fmt::format("block '{}' holds no particles (is it smaller than particleSpacing?)", name));
+        if (pts.empty())
+            block.fail(
+                "name",
+                fmt::format("block '{}' holds no particles (is it smaller than particleSpacing?)",
+                            name));
         checkInsideDomain(block, name, pts);
         const bool hydro = block.get<bool>("hydrostatic");
         std::size_t n0 = fluid_.size();
@@ -100,12 +106,14 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         surfaces.push_back(hydro ? -std::numeric_limits<double>::infinity()
                                  : std::numeric_limits<double>::quiet_NaN());
     }
-    if (fluid_.size() == 0) geometry.fail("blocks", "no fluid particles: the list of blocks is empty");
+    if (fluid_.size() == 0)
+        geometry.fail("blocks", "no fluid particles: the list of blocks is empty");
 
     for (const auto& w : geometry.list("walls")) {
         auto name = w.get<std::string>("name");
         for (const auto& existing : walls_)
-            if (existing.name() == name) w.fail("name", fmt::format("wall set '{}' is defined twice", name));
+            if (existing.name() == name)
+                w.fail("name", fmt::format("wall set '{}' is defined twice", name));
         if (name == phaseName_) w.fail("name", "a wall set cannot take the name of a phase");
         auto pts = Registry<Shape<D>>::instance().create(w, "shape")->generate(ctx);
         if (pts.empty()) w.fail("name", fmt::format("wall set '{}' holds no particles", name));
@@ -117,8 +125,11 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         nextId += static_cast<Index>(pts.size());
         Dictionary bc = bcs.sub(name);
         if (!bcs.has(name))
-            bcs.fail(name, fmt::format("wall set '{}' (constant/geometry) has no boundary condition", name));
-        wallInteraction_.push_back(Registry<BoundaryCondition>::instance().create(bc)->interaction());
+            bcs.fail(
+                name,
+                fmt::format("wall set '{}' (constant/geometry) has no boundary condition", name));
+        wallInteraction_.push_back(
+            Registry<BoundaryCondition>::instance().create(bc)->interaction());
         wallBcNames_.push_back(bc.get<std::string>("type"));
     }
     wallCells_.resize(walls_.size());
@@ -137,13 +148,15 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         const bool hydro = std::isinf(surfaces[b]) && g > 0;
         if (hydro) tankSurface = std::max(tankSurface, surface);
         for (std::size_t i = b0; i < b1; ++i)
-            rho[i] = hydro ? eos_->density(p0 + eos_->rho0() * g * (surface - x[i].dot(up))) : eos_->rho0();
+            rho[i] = hydro ? eos_->density(p0 + eos_->rho0() * g * (surface - x[i].dot(up)))
+                           : eos_->rho0();
     }
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         auto& wr = walls_[w].scalar("density");
         const auto& wx = walls_[w].position();
         for (std::size_t i = 0; i < wr.size(); ++i) {
-            double depth = std::isinf(tankSurface) ? 0.0 : std::max(0.0, tankSurface - wx[i].dot(up));
+            double depth =
+                std::isinf(tankSurface) ? 0.0 : std::max(0.0, tankSurface - wx[i].dot(up));
             wr[i] = eos_->density(p0 + eos_->rho0() * g * depth);
         }
     }
@@ -168,9 +181,10 @@ void FluidSolver<D>::checkInsideDomain(const Dictionary& block, const std::strin
     for (const auto& x : pts)
         for (int d = 0; d < D; ++d)
             if (x[d] < grid_.lo()[d] || x[d] > grid_.hi()[d])
-                block.fail("name", fmt::format("particles of '{}' lie outside the domain (a particle at "
-                                               "({:.6g})); enlarge domain in constant/geometry",
-                                               name, fmt::join(x.data(), x.data() + D, ", ")));
+                block.fail("name",
+                           fmt::format("particles of '{}' lie outside the domain (a particle at "
+                                       "({:.6g})); enlarge domain in constant/geometry",
+                                       name, fmt::join(x.data(), x.data() + D, ", ")));
 }
 
 template <int D> void FluidSolver<D>::checkOverlap() {
@@ -180,12 +194,15 @@ template <int D> void FluidSolver<D>::checkOverlap() {
         const auto& x = fluid_.position();
         const double limit2 = 0.25 * dx_ * dx_;
         for (std::size_t i = 0; i < x.size(); ++i)
-            wallCells_[w].forCandidates(x[i], wx.data(), [&](std::size_t, const Vec<D>&, double r2) {
-                if (r2 < limit2)
-                    inputError("constant/geometry: fluid particle at ({:.6g}) overlaps wall set '{}' "
-                               "(closer than half a particle spacing); move the block inside the walls",
-                               fmt::join(x[i].data(), x[i].data() + D, ", "), walls_[w].name());
-            });
+            wallCells_[w].forCandidates(
+                x[i], wx.data(), [&](std::size_t, const Vec<D>&, double r2) {
+                    if (r2 < limit2)
+                        inputError(
+                            "constant/geometry: fluid particle at ({:.6g}) overlaps wall set '{}' "
+                            "(closer than half a particle spacing); move the block inside the "
+                            "walls",
+                            fmt::join(x[i].data(), x[i].data() + D, ", "), walls_[w].name());
+                });
     }
 }
 
@@ -200,19 +217,25 @@ template <int D> void FluidSolver<D>::computeRates() {
     for (std::size_t w = 0; w < walls_.size(); ++w) wallCells_[w].build(grid_, walls_[w]);
     for (std::size_t w = 0; w < walls_.size(); ++w) wallRates(w);
     const bool av = av_.active(), lam = nu_ > 0, diff = diffusion_.active();
-    if (av && lam && diff) fluidRates<true, true, true>();
-    else if (av && lam) fluidRates<true, true, false>();
-    else if (av && diff) fluidRates<true, false, true>();
-    else if (av) fluidRates<true, false, false>();
-    else if (lam && diff) fluidRates<false, true, true>();
-    else if (lam) fluidRates<false, true, false>();
-    else if (diff) fluidRates<false, false, true>();
-    else fluidRates<false, false, false>();
+    if (av && lam && diff)
+        fluidRates<true, true, true>();
+    else if (av && lam)
+        fluidRates<true, true, false>();
+    else if (av && diff)
+        fluidRates<true, false, true>();
+    else if (av)
+        fluidRates<true, false, false>();
+    else if (lam && diff)
+        fluidRates<false, true, true>();
+    else if (lam)
+        fluidRates<false, true, false>();
+    else if (diff)
+        fluidRates<false, false, true>();
+    else
+        fluidRates<false, false, false>();
 }
 
-template <int D>
-template <bool AV, bool LAM, bool DIFF>
-void FluidSolver<D>::fluidRates() {
+template <int D> template <bool AV, bool LAM, bool DIFF> void FluidSolver<D>::fluidRates() {
     const auto& x = fluid_.position();
     const auto& v = fluid_.vector("velocity");
     const auto& rho = fluid_.scalar("density");
@@ -224,7 +247,8 @@ void FluidSolver<D>::fluidRates() {
     const double h = kernel_.h(), eta2 = 0.01 * h * h, R2 = kernel_.radius2();
     const double alpha = av_.alpha, beta = av_.beta, nu = nu_;
     const double dcoef = diffusion_.delta * h * eos_->c0();
-    const double hydro = diffusion_.hydrostaticCorrection ? eos_->rho0() / (eos_->c0() * eos_->c0()) : 0.0;
+    const double hydro =
+        diffusion_.hydrostaticCorrection ? eos_->rho0() / (eos_->c0() * eos_->c0()) : 0.0;
     const Vec<D> g = gravity_;
     maxMu_.resize(x.size());
     const auto n = static_cast<std::ptrdiff_t>(x.size());
@@ -245,7 +269,9 @@ void FluidSolver<D>::fluidRates() {
             const double mu = h * vr / (r2 + eta2);
             mui = std::max(mui, std::abs(mu));
             if constexpr (AV)
-                if (vr < 0) coef += (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
+                if (vr < 0)
+                    coef +=
+                        (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
             ai -= (mj * coef * F) * dxv;
             // Morris et al. (1997) laminar term; x.gradW / r^2 = F is finite at r = 0, so the
             // usual 0.01 h^2 regulariser (a 2 % bias at h/dx = 1.5) is not needed.
@@ -264,22 +290,25 @@ void FluidSolver<D>::fluidRates() {
             const auto& wm = walls_[w].scalar("mass");
             const auto& wvNoSlip = walls_[w].vector("noSlipVelocity");
             const bool avWall = AV && av_.walls, lamWall = LAM && wallInteraction_[w].noSlip;
-            wallCells_[w].forCandidates(xi, wx.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
-                if (r2 >= R2) return;
-                double wk, F;
-                kernel_.eval(r2, wk, F);
-                const Vec<D> vij = vi - wv[j];
-                const double vr = vij.dot(dxv), mj = wm[j], rhoj = wrho[j];
-                di += mj * vr * F;
-                double coef = pi + wp[j] / (rhoj * rhoj);
-                const double mu = h * vr / (r2 + eta2);
-                mui = std::max(mui, std::abs(mu));
-                if (avWall && vr < 0)
-                    coef += (-alpha * 0.5 * (ci + wc[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
-                ai -= (mj * coef * F) * dxv;
-                if (lamWall)
-                    ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * F) * Vec<D>(vi - wvNoSlip[j]);
-            });
+            wallCells_[w].forCandidates(
+                xi, wx.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
+                    if (r2 >= R2) return;
+                    double wk, F;
+                    kernel_.eval(r2, wk, F);
+                    const Vec<D> vij = vi - wv[j];
+                    const double vr = vij.dot(dxv), mj = wm[j], rhoj = wrho[j];
+                    di += mj * vr * F;
+                    double coef = pi + wp[j] / (rhoj * rhoj);
+                    const double mu = h * vr / (r2 + eta2);
+                    mui = std::max(mui, std::abs(mu));
+                    if (avWall && vr < 0)
+                        coef += (-alpha * 0.5 * (ci + wc[j]) * mu + beta * mu * mu) /
+                                (0.5 * (rhoi + rhoj));
+                    ai -= (mj * coef * F) * dxv;
+                    if (lamWall)
+                        ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * F) *
+                              Vec<D>(vi - wvNoSlip[j]);
+                });
         }
         acc[i] = ai + g;
         drho[i] = di;
@@ -380,11 +409,13 @@ template <int D> void FluidSolver<D>::checkSet(const ParticleSet<D>& set, const 
     }
     if (bad == n) return;
     const auto& xi = x[bad];
-    const bool finite = std::isfinite(rho[bad]) && rho[bad] > 0 && xi.allFinite() && v[bad].allFinite();
+    const bool finite =
+        std::isfinite(rho[bad]) && rho[bad] > 0 && xi.allFinite() && v[bad].allFinite();
     runError("particle id {} of {} '{}' at ({:.6g}) with density {:.6g} {}", set.id()[bad], kind,
              set.name(), fmt::join(xi.data(), xi.data() + D, ", "), rho[bad],
              finite ? "left the domain (constant/geometry: domain)"
-                    : "is not finite: the run is unstable (reduce cfl in system/sphSchemes or check the case)");
+                    : "is not finite: the run is unstable (reduce cfl in system/sphSchemes or "
+                      "check the case)");
 }
 
 template <int D> double FluidSolver<D>::advance(double dtMax) {
@@ -421,17 +452,23 @@ template <int D> std::vector<BlockCount> FluidSolver<D>::blocks() const {
 
 template <int D> std::vector<std::string> FluidSolver<D>::describe() const {
     std::vector<std::string> out;
-    out.push_back(fmt::format("Scene: {}D, phases: {} (fluid), wall sets: {}", D, phaseName_, walls_.size()));
-    out.push_back(fmt::format("  {}: eos {} (rho0 {} kg/m^3, c0 {} m/s), viscosity {}{}", phaseName_,
-                              eosName_, eos_->rho0(), eos_->c0(), viscName_,
+    out.push_back(
+        fmt::format("Scene: {}D, phases: {} (fluid), wall sets: {}", D, phaseName_, walls_.size()));
+    out.push_back(fmt::format("  {}: eos {} (rho0 {} kg/m^3, c0 {} m/s), viscosity {}{}",
+                              phaseName_, eosName_, eos_->rho0(), eos_->c0(), viscName_,
                               nu_ > 0 ? fmt::format(" (nu {} m^2/s)", nu_) : ""));
-    out.push_back(fmt::format("  kernel {} with h = {} dx = {:.6g} m (dx = {:.6g} m), support {:.6g} m",
-                              kernelName_, hdx_, kernel_.h(), dx_, kernel_.supportRadius()));
+    out.push_back(
+        fmt::format("  kernel {} with h = {} dx = {:.6g} m (dx = {:.6g} m), support {:.6g} m",
+                    kernelName_, hdx_, kernel_.h(), dx_, kernel_.supportRadius()));
     out.push_back(fmt::format("  time integration {}, cfl {}", integratorName_, cfl_));
     std::vector<std::string> terms = {"continuity", "pressure gradient"};
-    if (av_.active()) terms.push_back(fmt::format("artificial viscosity {} (alpha {}, beta {}{})", avName_, av_.alpha, av_.beta, av_.walls ? ", walls" : ""));
+    if (av_.active())
+        terms.push_back(fmt::format("artificial viscosity {} (alpha {}, beta {}{})", avName_,
+                                    av_.alpha, av_.beta, av_.walls ? ", walls" : ""));
     if (nu_ > 0) terms.push_back("laminar viscosity (Morris)");
-    if (diffusion_.active()) terms.push_back(fmt::format("density diffusion {} (delta {})", diffName_, diffusion_.delta));
+    if (diffusion_.active())
+        terms.push_back(
+            fmt::format("density diffusion {} (delta {})", diffName_, diffusion_.delta));
     if (gravity_.norm() > 0) terms.push_back("gravity");
     out.push_back(fmt::format("  active terms: {}", fmt::join(terms, ", ")));
     std::vector<std::string> per;

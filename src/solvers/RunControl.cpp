@@ -41,20 +41,25 @@ std::string clock(double seconds) {
 constexpr double kBenchmarkedParticleStepsPerThread = 1.0e6;
 } // namespace
 
-std::vector<std::string> sceneReport(const Case& c, const Solver& solver, const RunControl& control) {
+std::vector<std::string> sceneReport(const Case& c, const Solver& solver,
+                                     const RunControl& control) {
     std::vector<std::string> out = solver.describe();
     for (const auto& b : solver.blocks())
-        out.push_back(fmt::format("  block {:<12} {:<22} {:>10} particles", b.name, b.kind, b.particles));
+        out.push_back(
+            fmt::format("  block {:<12} {:<22} {:>10} particles", b.name, b.kind, b.particles));
     const double dt = solver.estimatedTimeStep();
     const double steps = std::ceil(control.endTime / dt);
     const double pairSteps = steps * static_cast<double>(solver.particleCount());
     const double rate = kBenchmarkedParticleStepsPerThread * omp_get_max_threads() /
                         solver.rateEvaluationsPerStep();
-    out.push_back(fmt::format("  total {} particles; estimated dt {:.4g} s, about {:.0f} steps to endTime {} s",
-                              solver.particleCount(), dt, steps, control.endTime));
-    out.push_back(fmt::format("  cost to endTime: {:.3g} particle-steps, about {:.1f} min on {} thread(s)",
-                              pairSteps, pairSteps / rate / 60.0, omp_get_max_threads()));
-    out.push_back(fmt::format("  output: {}/VTK/{}.pvd every {} s", c.dir(), c.name(), control.writeInterval));
+    out.push_back(fmt::format(
+        "  total {} particles; estimated dt {:.4g} s, about {:.0f} steps to endTime {} s",
+        solver.particleCount(), dt, steps, control.endTime));
+    out.push_back(
+        fmt::format("  cost to endTime: {:.3g} particle-steps, about {:.1f} min on {} thread(s)",
+                    pairSteps, pairSteps / rate / 60.0, omp_get_max_threads()));
+    out.push_back(fmt::format("  output: {}/VTK/{}.pvd every {} s", c.dir(), c.name(),
+                              control.writeInterval));
     return out;
 }
 
@@ -69,7 +74,8 @@ RunSummary run(const Case& c, Solver& solver, const RunControl& control) {
     const auto start = std::chrono::steady_clock::now();
     auto lastProgress = start;
     auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
-    while (s.time < control.endTime - eps && (control.maxSteps == 0 || s.steps < control.maxSteps)) {
+    while (s.time < control.endTime - eps &&
+           (control.maxSteps == 0 || s.steps < control.maxSteps)) {
         const double dtMax = std::min(nextWrite, control.endTime) - s.time;
         const double dt = solver.advance(dtMax);
         s.time += dt;
@@ -94,7 +100,8 @@ RunSummary run(const Case& c, Solver& solver, const RunControl& control) {
     s.wallSeconds = seconds(start, std::chrono::steady_clock::now());
     if (s.time > lastWrite + eps) solver.write(pvd, s.time, s.writes++); // stopped by maxSteps
     Log::instance().endProgress();
-    info("End: t = {:.6g} s after {} steps in {:.2f} s wall ({:.3g} particle-steps/s); {} writes to {}",
+    info("End: t = {:.6g} s after {} steps in {:.2f} s wall ({:.3g} particle-steps/s); {} writes "
+         "to {}",
          s.time, s.steps, s.wallSeconds,
          s.stepsPerSecond() * static_cast<double>(solver.particleCount()), s.writes, pvd.pvdPath());
     return s;

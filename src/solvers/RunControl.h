@@ -11,9 +11,9 @@ namespace tfsph {
 
 struct RunControl {
     explicit RunControl(const Dictionary& controlDict);
-    double endTime;       ///< [s]
-    double writeInterval; ///< [s] between VTK writes
-    long maxSteps;        ///< stop after this many steps (0: no limit)
+    double endTime;          ///< [s]
+    double writeInterval;    ///< [s] between VTK writes
+    long maxSteps;           ///< stop after this many steps (0: no limit)
     double progressInterval; ///< [s] wall time between plain progress lines off a terminal
 };
 
@@ -36,6 +36,7 @@ PreparedRun prepareRun(const Case& c);
 RunSummary run(const Case& c, Solver& solver, const RunControl& control);
 
 /// The lines that say what a case enables: blocks and counts, models, dt, cost estimate.
-std::vector<std::string> sceneReport(const Case& c, const Solver& solver, const RunControl& control);
+std::vector<std::string> sceneReport(const Case& c, const Solver& solver,
+                                     const RunControl& control);
 
 } // namespace tfsph

@@ -29,47 +29,64 @@ void set(const std::string& d, const std::string& f, const std::string& k, const
 
 std::vector<BrokenCase> corpus() {
     return {
-        {"unknownModel", [](auto d) { set(d, "system/sphSchemes", "kernel.type", "Wendland"); },
-         {"system/sphSchemes:", "kernel.type", "unknown kernel 'Wendland'", "did you mean 'WendlandC2'",
-          "CubicSpline, WendlandC2"}},
-        {"negativeDensity", [](auto d) { set(d, "constant/phaseProperties", "water.rho0", "-1000"); },
+        {"unknownModel",
+         [](auto d) { set(d, "system/sphSchemes", "kernel.type", "Wendland"); },
+         {"system/sphSchemes:", "kernel.type", "unknown kernel 'Wendland'",
+          "did you mean 'WendlandC2'", "CubicSpline, WendlandC2"}},
+        {"negativeDensity",
+         [](auto d) { set(d, "constant/phaseProperties", "water.rho0", "-1000"); },
          {"constant/phaseProperties:", "water.rho0", "-1000", "> 0"}},
-        {"cflOutOfRange", [](auto d) { set(d, "system/sphSchemes", "cfl", "1.5"); },
+        {"cflOutOfRange",
+         [](auto d) { set(d, "system/sphSchemes", "cfl", "1.5"); },
          {"system/sphSchemes:", "'cfl'", "(0, 1]"}},
-        {"typo", [](auto d) { set(d, "system/controlDict", "writeIntervall", "0.1"); },
+        {"typo",
+         [](auto d) { set(d, "system/controlDict", "writeIntervall", "0.1"); },
          {"system/controlDict:", "unknown key 'writeIntervall'", "did you mean 'writeInterval'"}},
-        {"wrongType", [](auto d) { set(d, "constant/geometry", "particleSpacing", "fine"); },
+        {"wrongType",
+         [](auto d) { set(d, "constant/geometry", "particleSpacing", "fine"); },
          {"constant/geometry:", "particleSpacing", "expected a number", "'fine'"}},
         {"missingRequiredKey",
          [](auto d) { test::writeFile(d, "system/controlDict", "writeInterval: 0.01\n"); },
          {"system/controlDict", "'endTime'", "required"}},
         {"malformedYaml",
-         [](auto d) { test::writeFile(d, "system/sphSchemes", "kernel: {type: WendlandC2\ncfl: 0.2\n"); },
+         [](auto d) {
+             test::writeFile(d, "system/sphSchemes", "kernel: {type: WendlandC2\ncfl: 0.2\n");
+         },
          {"system/sphSchemes:", "malformed YAML"}},
-        {"missingFile", [](auto d) { test::fs::remove(d + "/constant/geometry"); },
+        {"missingFile",
+         [](auto d) { test::fs::remove(d + "/constant/geometry"); },
          {"constant/geometry", "cannot open"}},
-        {"emptyGeometry", [](auto d) { set(d, "constant/geometry", "blocks", "[]"); },
+        {"emptyGeometry",
+         [](auto d) { set(d, "constant/geometry", "blocks", "[]"); },
          {"constant/geometry", "blocks", "no fluid particles"}},
         {"blockOverlapsWalls",
          [](auto d) { set(d, "constant/geometry", "blocks[0].min", "[-0.004, 0]"); },
          {"constant/geometry", "overlaps wall set 'walls'"}},
-        {"unknownPhase", [](auto d) { set(d, "constant/geometry", "blocks[0].phase", "soil"); },
+        {"unknownPhase",
+         [](auto d) { set(d, "constant/geometry", "blocks[0].phase", "soil"); },
          {"constant/geometry:", "blocks[0].phase", "unknown phase 'soil'", "water"}},
-        {"unknownShape", [](auto d) { set(d, "constant/geometry", "blocks[0].shape", "circle"); },
+        {"unknownShape",
+         [](auto d) { set(d, "constant/geometry", "blocks[0].shape", "circle"); },
          {"constant/geometry:", "unknown shape 'circle'", "box, tank"}},
         {"wallWithoutBoundaryCondition",
-         [](auto d) { test::writeFile(d, "constant/boundaryConditions", "wall: {type: dynamic}\n"); },
+         [](auto d) {
+             test::writeFile(d, "constant/boundaryConditions", "wall: {type: dynamic}\n");
+         },
          {"constant/boundaryConditions", "'walls'", "has no boundary condition"}},
-        {"missingPluginLibrary", [](auto d) { set(d, "system/controlDict", "libs", "[libnoSuchPlugin.so]"); },
+        {"missingPluginLibrary",
+         [](auto d) { set(d, "system/controlDict", "libs", "[libnoSuchPlugin.so]"); },
          {"system/controlDict:", "cannot load plugin library 'libnoSuchPlugin.so'"}},
         {"pluginWithoutSymbol",
          [](auto d) { set(d, "system/controlDict", "libs", "[libyaml-cpp.so]"); },
          {"system/controlDict:", "not a tfsph plugin", "tfsphPluginInfo"}},
-        {"dimensionMismatch", [](auto d) { set(d, "constant/phaseProperties", "gravity", "[0, 0, -9.81]"); },
+        {"dimensionMismatch",
+         [](auto d) { set(d, "constant/phaseProperties", "gravity", "[0, 0, -9.81]"); },
          {"constant/phaseProperties:", "gravity", "2 numbers"}},
-        {"blockOutsideDomain", [](auto d) { set(d, "constant/geometry", "domain.max", "[0.2, 0.25]"); },
+        {"blockOutsideDomain",
+         [](auto d) { set(d, "constant/geometry", "domain.max", "[0.2, 0.25]"); },
          {"constant/geometry", "walls", "outside the domain"}},
-        {"badDimension", [](auto d) { set(d, "constant/geometry", "dimension", "4"); },
+        {"badDimension",
+         [](auto d) { set(d, "constant/geometry", "dimension", "4"); },
          {"constant/geometry:", "dimension", "2 or 3"}},
         {"periodicTooShort",
          [](auto d) {
@@ -94,7 +111,8 @@ TEST_P(BadInput, IsRefusedWithFileKeyAndWhatIsAllowed) {
         message = e.what();
     }
     ASSERT_FALSE(message.empty()) << bc.name << " was accepted";
-    for (const auto& s : bc.expected) EXPECT_NE(message.find(s), std::string::npos) << "missing '" << s << "' in:\n" << message;
+    for (const auto& s : bc.expected)
+        EXPECT_NE(message.find(s), std::string::npos) << "missing '" << s << "' in:\n" << message;
     EXPECT_FALSE(test::fs::exists(dir + "/VTK")) << "no output may be written for a refused case";
 }
 
@@ -104,7 +122,8 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(corpus()),
 TEST(BadInputApplication, ExitsOneWithMessageAndNoSignal) {
     auto dir = test::copyTutorial("damBreak2D", "bad_app");
     test::setKey(dir, "constant/phaseProperties", "water.rho0", "-1");
-    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir + " > " + dir + "/out.txt 2>&1";
+    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir + " > " + dir +
+                      "/out.txt 2>&1";
     int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal";
     EXPECT_EQ(WEXITSTATUS(status), 1);

@@ -16,7 +16,8 @@ using namespace tfsph;
 
 namespace {
 
-template <int D> std::map<Index, std::vector<double>> runWith(const std::string& dir, int threads, int steps) {
+template <int D>
+std::map<Index, std::vector<double>> runWith(const std::string& dir, int threads, int steps) {
     omp_set_num_threads(threads);
     Case c(dir);
     FluidSolver<D> s(c);
@@ -39,7 +40,8 @@ template <int D> void expectBitwiseEqual(const std::string& dir) {
     for (const auto& [id, row] : one) {
         const auto& other = two.at(id);
         ASSERT_EQ(row.size(), other.size());
-        EXPECT_EQ(std::memcmp(row.data(), other.data(), row.size() * sizeof(double)), 0) << "particle " << id;
+        EXPECT_EQ(std::memcmp(row.data(), other.data(), row.size() * sizeof(double)), 0)
+            << "particle " << id;
     }
 }
 

@@ -31,7 +31,8 @@ TEST(Output, PvdBlocksAndArraysReadBackWithVtk) {
     test::setKey(dir, "system/controlDict", "writeInterval", "0.001");
     test::setKey(dir, "system/controlDict", "endTime", "0.002");
     test::setKey(dir, "system/controlDict", "progressInterval", "1e-9");
-    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir + " > " + dir + "/stdout.txt 2>&1";
+    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir + " > " + dir +
+                      "/stdout.txt 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << readAll(dir + "/stdout.txt");
 
     auto entries = readPvd(dir + "/VTK/output.pvd");
@@ -73,22 +74,24 @@ TEST(Output, PvdBlocksAndArraysReadBackWithVtk) {
 
 TEST(Output, ListModelsShowsEveryCategoryAndOrigin) {
     auto dir = test::scratchDir("listModels");
-    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -listModels > " + dir + "/models.txt";
+    std::string cmd =
+        std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -listModels > " + dir + "/models.txt";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     const std::string text = readAll(dir + "/models.txt");
-    for (const char* s : {"kernel", "WendlandC2", "CubicSpline", "eos", "Tait", "linear", "densityDiffusion",
-                          "Fourtakas", "timeIntegration", "Verlet", "Symplectic", "boundaryCondition",
-                          "dynamic", "built-in"})
+    for (const char* s : {"kernel", "WendlandC2", "CubicSpline", "eos", "Tait", "linear",
+                          "densityDiffusion", "Fourtakas", "timeIntegration", "Verlet",
+                          "Symplectic", "boundaryCondition", "dynamic", "built-in"})
         EXPECT_NE(text.find(s), std::string::npos) << s;
 }
 
 TEST(Output, CheckCaseReportsCountsTermsAndCost) {
     auto dir = test::copyTutorial("damBreak2D", "checkCase");
-    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphCheckCase -case " + dir + " > " + dir + "/check.txt";
+    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphCheckCase -case " + dir + " > " +
+                      dir + "/check.txt";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     const std::string text = readAll(dir + "/check.txt");
-    for (const char* s : {"all dictionaries valid", "3200 particles", "active terms", "estimated dt",
-                          "particle-steps", "min on"})
+    for (const char* s : {"all dictionaries valid", "3200 particles", "active terms",
+                          "estimated dt", "particle-steps", "min on"})
         EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
     EXPECT_FALSE(test::fs::exists(dir + "/VTK")) << "the checker writes no output";
 }

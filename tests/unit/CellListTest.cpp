@@ -46,17 +46,28 @@ template <int D> void compareWithBruteForce(std::array<bool, D> periodic) {
     }
 }
 
-TEST(CellList, MatchesBruteForce2D) { compareWithBruteForce<2>({false, false}); }
-TEST(CellList, MatchesBruteForce2DPeriodicX) { compareWithBruteForce<2>({true, false}); }
-TEST(CellList, MatchesBruteForce2DPeriodicXY) { compareWithBruteForce<2>({true, true}); }
-TEST(CellList, MatchesBruteForce3D) { compareWithBruteForce<3>({false, false, false}); }
-TEST(CellList, MatchesBruteForce3DPeriodicXZ) { compareWithBruteForce<3>({true, false, true}); }
+TEST(CellList, MatchesBruteForce2D) {
+    compareWithBruteForce<2>({false, false});
+}
+TEST(CellList, MatchesBruteForce2DPeriodicX) {
+    compareWithBruteForce<2>({true, false});
+}
+TEST(CellList, MatchesBruteForce2DPeriodicXY) {
+    compareWithBruteForce<2>({true, true});
+}
+TEST(CellList, MatchesBruteForce3D) {
+    compareWithBruteForce<3>({false, false, false});
+}
+TEST(CellList, MatchesBruteForce3DPeriodicXZ) {
+    compareWithBruteForce<3>({true, false, true});
+}
 
 TEST(CellList, SortingPutsNeighboursNearInMemory) {
     Grid<2> grid(Vec<2>(0, 0), Vec<2>(1, 1), 0.1, {false, false});
     ParticleSet<2> set("p");
     std::vector<Vec<2>> pts;
-    for (int k = 0; k < 400; ++k) pts.push_back(Vec<2>((k * 37 % 400) / 400.0, (k * 91 % 400) / 400.0));
+    for (int k = 0; k < 400; ++k)
+        pts.push_back(Vec<2>((k * 37 % 400) / 400.0, (k * 91 % 400) / 400.0));
     set.append(pts, 0);
     CellList<2> cells;
     cells.build(grid, set);

@@ -40,9 +40,12 @@ std::vector<std::string> lines(const std::string& text) {
     return out;
 }
 
-bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool startsWith(const std::string& s, const std::string& prefix) {
+    return s.rfind(prefix, 0) == 0;
+}
 bool endsWith(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 /// Markdown heading level of a line (0: not a heading).
@@ -112,7 +115,8 @@ bool documented(const std::set<std::string>& sp, const std::string& key) {
 
 /// Keys named as required in comments of a defaults file ("# endTime [s] required: ..."): the
 /// identifiers of the comment before any '[' and before the word "required".
-std::vector<std::pair<std::size_t, std::vector<std::string>>> requiredInComments(const std::string& text) {
+std::vector<std::pair<std::size_t, std::vector<std::string>>>
+requiredInComments(const std::string& text) {
     std::vector<std::pair<std::size_t, std::vector<std::string>>> out;
     const auto ls = lines(text);
     for (std::size_t n = 0; n < ls.size(); ++n) {
@@ -129,7 +133,8 @@ std::vector<std::pair<std::size_t, std::vector<std::string>>> requiredInComments
             if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_') {
                 cur += ch;
             } else {
-                if (!cur.empty() && !std::isdigit(static_cast<unsigned char>(cur[0]))) ids.push_back(cur);
+                if (!cur.empty() && !std::isdigit(static_cast<unsigned char>(cur[0])))
+                    ids.push_back(cur);
                 cur.clear();
             }
         }
@@ -138,7 +143,8 @@ std::vector<std::pair<std::size_t, std::vector<std::string>>> requiredInComments
     return out;
 }
 
-void collectKeys(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& keys) {
+void collectKeys(const YAML::Node& node, const std::string& prefix,
+                 std::vector<std::string>& keys) {
     if (node.IsSequence()) {
         for (const auto& e : node) collectKeys(e, prefix + "[]", keys);
         return;
@@ -167,13 +173,15 @@ std::vector<std::string> reference() {
 /// The "## `system/controlDict`" section of a case dictionary.
 Section dictionarySection(const std::vector<std::string>& doc, const std::string& name) {
     return findSection(doc, [&](const std::string& l) {
-        return headingLevel(l) == 2 && startsWith(l, "## `") && l.find("/" + name + "`") != std::string::npos;
+        return headingLevel(l) == 2 && startsWith(l, "## `") &&
+               l.find("/" + name + "`") != std::string::npos;
     });
 }
 
 /// The "### `eos`" section of a model category.
 Section categorySection(const std::vector<std::string>& doc, const std::string& category) {
-    return findSection(doc, [&](const std::string& l) { return startsWith(l, "### `" + category + "`"); });
+    return findSection(
+        doc, [&](const std::string& l) { return startsWith(l, "### `" + category + "`"); });
 }
 
 TEST(Docs, EveryDictionaryKeyIsInTheCaseReference) {
@@ -192,9 +200,9 @@ TEST(Docs, EveryDictionaryKeyIsInTheCaseReference) {
         for (const auto& [line, ids] : requiredInComments(readText(file)))
             keys.insert(keys.end(), ids.begin(), ids.end());
         for (const auto& k : keys)
-            EXPECT_TRUE(documented(sp, k)) << "key '" << k << "' of " << file.filename().string()
-                                           << " is not documented as `" << k << "` in section '"
-                                           << s.heading << "' of docs/caseReference.md";
+            EXPECT_TRUE(documented(sp, k))
+                << "key '" << k << "' of " << file.filename().string() << " is not documented as `"
+                << k << "` in section '" << s.heading << "' of docs/caseReference.md";
     }
     EXPECT_GE(files, 5);
 }
@@ -211,13 +219,15 @@ TEST(Docs, EveryModelAndParameterOfModelsYamlIsInTheCaseReference) {
         const auto sp = spans(s);
         for (const auto& model : cat.second) {
             const auto name = model.first.as<std::string>();
-            EXPECT_TRUE(documented(sp, name)) << category << " model '" << name << "' is not documented as `"
-                                              << name << "` in section '" << s.heading << "'";
+            EXPECT_TRUE(documented(sp, name))
+                << category << " model '" << name << "' is not documented as `" << name
+                << "` in section '" << s.heading << "'";
             std::vector<std::string> params;
             collectKeys(model.second, "", params);
             for (const auto& p : params)
-                EXPECT_TRUE(documented(sp, p)) << "parameter '" << p << "' of " << category << " model '"
-                                               << name << "' is not documented in section '" << s.heading << "'";
+                EXPECT_TRUE(documented(sp, p))
+                    << "parameter '" << p << "' of " << category << " model '" << name
+                    << "' is not documented in section '" << s.heading << "'";
         }
     }
     // Parameters named as required in comments, checked in the section of their category.
@@ -230,11 +240,13 @@ TEST(Docs, EveryModelAndParameterOfModelsYamlIsInTheCaseReference) {
         if (!l.empty() && l[0] != ' ' && l[0] != '#' && l.find(':') != std::string::npos)
             category = l.substr(0, l.find(':'));
         for (; next < required.size() && required[next].first == n; ++next) {
-            ASSERT_FALSE(category.empty()) << "models.yaml line " << n + 1 << ": required key outside a category";
+            ASSERT_FALSE(category.empty())
+                << "models.yaml line " << n + 1 << ": required key outside a category";
             const auto sp = spans(categorySection(doc, category));
             for (const auto& id : required[next].second)
-                EXPECT_TRUE(documented(sp, id)) << "required parameter '" << id << "' (models.yaml line " << n + 1
-                                                << ") is not documented in section '### `" << category << "`'";
+                EXPECT_TRUE(documented(sp, id))
+                    << "required parameter '" << id << "' (models.yaml line " << n + 1
+                    << ") is not documented in section '### `" << category << "`'";
         }
     }
 }
@@ -245,13 +257,13 @@ TEST(Docs, EveryRegisteredModelIsInTheCaseReference) {
     ASSERT_FALSE(all.empty());
     for (const auto& [category, entries] : all) {
         const Section s = categorySection(doc, category);
-        ASSERT_TRUE(s.found) << "registered category '" << category
-                             << "' has no section '### `" << category << "`' in docs/caseReference.md";
+        ASSERT_TRUE(s.found) << "registered category '" << category << "' has no section '### `"
+                             << category << "`' in docs/caseReference.md";
         const auto sp = spans(s);
         for (const auto& e : entries)
-            EXPECT_TRUE(documented(sp, e.name)) << category << " model '" << e.name << "' (" << e.origin
-                                                << ") is not documented as `" << e.name << "` in section '"
-                                                << s.heading << "'";
+            EXPECT_TRUE(documented(sp, e.name))
+                << category << " model '" << e.name << "' (" << e.origin
+                << ") is not documented as `" << e.name << "` in section '" << s.heading << "'";
     }
 }
 
@@ -260,12 +272,15 @@ TEST(Docs, ModelsYamlListsExactlyTheBuiltInModels) {
     const auto all = tfsph::RegistryIndex::instance().all();
     for (const auto& cat : models) {
         const auto category = cat.first.as<std::string>();
-        ASSERT_TRUE(all.count(category)) << "models.yaml category '" << category << "' is not a registry";
+        ASSERT_TRUE(all.count(category))
+            << "models.yaml category '" << category << "' is not a registry";
         for (const auto& model : cat.second) {
             const auto name = model.first.as<std::string>();
             const auto& entries = all.at(category);
-            EXPECT_TRUE(std::any_of(entries.begin(), entries.end(), [&](const auto& e) { return e.name == name; }))
-                << "models.yaml has defaults for " << category << " '" << name << "', which is not registered";
+            EXPECT_TRUE(std::any_of(entries.begin(), entries.end(),
+                                    [&](const auto& e) { return e.name == name; }))
+                << "models.yaml has defaults for " << category << " '" << name
+                << "', which is not registered";
         }
     }
     for (const auto& [category, entries] : all)

@@ -4,9 +4,9 @@
 // (sum V (x_j - x_i) (x) grad_i W = I, sum V grad_i W = 0), compact support, and the sampled
 // table against the analytic kernel.
 
+#include "models/kernels/Kernel.h"
 #include "core/Dictionary.h"
 #include "core/Registry.h"
-#include "models/kernels/Kernel.h"
 #include "models/kernels/KernelTable.h"
 
 #include <gtest/gtest.h>
@@ -23,9 +23,9 @@ std::unique_ptr<Kernel> make(const std::string& name) {
 }
 
 struct Moments {
-    double sum;          // sum V W
-    double grad[3];      // sum V grad W
-    double first[3][3];  // sum V (x_j - x_i)_q (grad_i W)_p, = I for a consistent kernel
+    double sum;         // sum V W
+    double grad[3];     // sum V grad W
+    double first[3][3]; // sum V (x_j - x_i)_q (grad_i W)_p, = I for a consistent kernel
 };
 
 Moments lattice(const Kernel& k, int dim, double h, double dx, const double offset[3]) {
@@ -35,7 +35,8 @@ Moments lattice(const Kernel& k, int dim, double h, double dx, const double offs
     for (int a = -n; a <= n; ++a)
         for (int b = -n; b <= n; ++b)
             for (int c = (dim == 3 ? -n : 0); c <= (dim == 3 ? n : 0); ++c) {
-                double r[3] = {a * dx - offset[0], b * dx - offset[1], dim == 3 ? c * dx - offset[2] : 0};
+                double r[3] = {a * dx - offset[0], b * dx - offset[1],
+                               dim == 3 ? c * dx - offset[2] : 0};
                 double rr = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
                 m.sum += V * k.W(rr, h, dim);
                 if (rr == 0) continue;

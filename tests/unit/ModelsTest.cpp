@@ -27,11 +27,13 @@ TEST(EquationOfState, TaitEq9AndInverse) {
     const double B = 1000.0 * 400.0 / 7.0;
     EXPECT_DOUBLE_EQ(e->pressure(1000.0), 0.0);
     EXPECT_NEAR(e->pressure(1020.0), B * (std::pow(1.02, 7) - 1.0), 1e-8);
-    for (double p : {-1e4, 0.0, 1e3, 5e4}) EXPECT_NEAR(e->pressure(e->density(p)), p, 1e-8 * (1 + std::abs(p)));
+    for (double p : {-1e4, 0.0, 1e3, 5e4})
+        EXPECT_NEAR(e->pressure(e->density(p)), p, 1e-8 * (1 + std::abs(p)));
     EXPECT_NEAR(e->soundSpeed(1000.0), 20.0, 1e-12);
     // c^2 = dp/drho
     const double r = 1010.0, d = 1e-4;
-    EXPECT_NEAR(std::pow(e->soundSpeed(r), 2), (e->pressure(r + d) - e->pressure(r - d)) / (2 * d), 1e-4);
+    EXPECT_NEAR(std::pow(e->soundSpeed(r), 2), (e->pressure(r + d) - e->pressure(r - d)) / (2 * d),
+                1e-4);
 }
 
 TEST(EquationOfState, LinearAndArrayEvaluation) {

@@ -41,9 +41,10 @@ FrontScore runDamBreak(const std::string& kernel, int perA) {
     }
     auto score = scoreFront(nondimensionalFront(t, xf, a, g),
                             readMartinMoyce(test::dataFile("damBreak_MartinMoyce1952_n2.csv")));
-    std::printf("dam break %s a/dx=%d: RMS %.2f %% (no shift), %.2f %% (shift dT = %.3f), %d points\n",
-                kernel.c_str(), perA, 100 * score.rmsNoShift, 100 * score.rmsShifted, score.shift,
-                score.points);
+    std::printf(
+        "dam break %s a/dx=%d: RMS %.2f %% (no shift), %.2f %% (shift dT = %.3f), %d points\n",
+        kernel.c_str(), perA, 100 * score.rmsNoShift, 100 * score.rmsShifted, score.shift,
+        score.points);
     return score;
 }
 

@@ -2,8 +2,8 @@
 // Metric: after 1e4 steps, pressure of the fluid farther than one kernel support (2h) from the
 // walls and one h below the surface, against rho g (H - y): at the last step L2 <= 1 % and
 // max <= 3 % of rho g H; layer means averaged over the last 20 % of the steps (the remaining
-// acoustic oscillation averages out) within 2 % of rho g (H - y) where that is >= 10 % of rho g H; residual speed < 1 % of
-// sqrt(g H); free-surface drift < 0.5 dx between step 5000 and step 10000.
+// acoustic oscillation averages out) within 2 % of rho g (H - y) where that is >= 10 % of rho g H;
+// residual speed < 1 % of sqrt(g H); free-surface drift < 0.5 dx between step 5000 and step 10000.
 
 #include "io/Case.h"
 #include "solvers/FluidSolver.h"
@@ -26,7 +26,8 @@ template <int D> double surfaceHeight(const FluidSolver<D>& s) {
     return top;
 }
 
-template <int D> void checkHydrostatic(const std::string& caseDir, double H, double width, long steps) {
+template <int D>
+void checkHydrostatic(const std::string& caseDir, double H, double width, long steps) {
     Case c(caseDir);
     FluidSolver<D> s(c);
     const double dx = s.dx(), h = s.h(), g = 9.81, rho0 = 1000.0;
@@ -51,7 +52,9 @@ template <int D> void checkHydrostatic(const std::string& caseDir, double H, dou
         }
     }
     const double drift = std::abs(surfaceHeight(s) - surfaceMid);
-    if (std::getenv("TFSPH_TEST_VERBOSE")) std::printf("surface top particle %.5f (H - dx/2 = %.5f)\n", surfaceHeight(s), H - 0.5 * dx);
+    if (std::getenv("TFSPH_TEST_VERBOSE"))
+        std::printf("surface top particle %.5f (H - dx/2 = %.5f)\n", surfaceHeight(s),
+                    H - 0.5 * dx);
     EXPECT_LT(drift, 0.5 * dx) << "free surface drift";
 
     const auto& x = s.fluid().position();
@@ -79,7 +82,8 @@ template <int D> void checkHydrostatic(const std::string& caseDir, double H, dou
     for (const auto& [k, l] : layers) {
         const double y = (k + 0.5) * dx, exact = rho0 * g * (H - y);
         if (std::getenv("TFSPH_TEST_VERBOSE"))
-            std::printf("  layer %ld y %.4f p %.2f exact %.2f err %.3f %%\n", k, y, l.first / l.second, exact, 100 * (l.first / l.second - exact) / exact);
+            std::printf("  layer %ld y %.4f p %.2f exact %.2f err %.3f %%\n", k, y,
+                        l.first / l.second, exact, 100 * (l.first / l.second - exact) / exact);
         if (exact < 0.1 * rho0 * g * H || y < 2 * h) continue;
         EXPECT_NEAR(l.first / l.second, exact, 0.02 * exact) << "layer y = " << y;
     }
@@ -94,14 +98,17 @@ TEST(HydrostaticTank, Pressure2DMatchesRhoGH) {
 TEST(HydrostaticTank, Pressure3DMatchesRhoGH) {
     auto dir = test::scratchDir("hydrostatic3D");
     test::writeFile(dir, "system/controlDict", "endTime: 1\nwriteInterval: 0.1\n");
-    test::writeFile(dir, "system/sphSchemes", "artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
+    test::writeFile(dir, "system/sphSchemes",
+                    "artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
     test::writeFile(dir, "constant/phaseProperties",
                     "gravity: [0, 0, -9.81]\nwater: {rho0: 1000, c0: 15}\n");
     test::writeFile(dir, "constant/geometry",
                     "dimension: 3\nparticleSpacing: 0.025\n"
                     "domain: {min: [-0.1, -0.1, -0.1], max: [0.3, 0.3, 0.4]}\n"
-                    "blocks:\n  - {name: pool, phase: water, shape: box, min: [0, 0, 0], max: [0.2, 0.2, 0.2]}\n"
-                    "walls:\n  - {name: walls, shape: tank, min: [0, 0, 0], max: [0.2, 0.2, 0.3], open: [zMax]}\n");
+                    "blocks:\n  - {name: pool, phase: water, shape: box, min: [0, 0, 0], max: "
+                    "[0.2, 0.2, 0.2]}\n"
+                    "walls:\n  - {name: walls, shape: tank, min: [0, 0, 0], max: [0.2, 0.2, 0.3], "
+                    "open: [zMax]}\n");
     test::writeFile(dir, "constant/boundaryConditions", "walls: {type: dynamic}\n");
     checkHydrostatic<3>(dir, 0.2, 0.2, 3000);
 }

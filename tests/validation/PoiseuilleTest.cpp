@@ -41,7 +41,8 @@ std::vector<double> profileErrors(int across, const std::vector<double>& times) 
     const double dx = L / across;
     test::setKey(dir, "constant/geometry", "particleSpacing", fmt::format("{:.10g}", dx));
     test::setKey(dir, "constant/geometry", "walls[0].min", fmt::format("[0, {:.10g}]", -3 * dx));
-    test::setKey(dir, "constant/geometry", "walls[1].max", fmt::format("[5.0e-4, {:.10g}]", L + 3 * dx));
+    test::setKey(dir, "constant/geometry", "walls[1].max",
+                 fmt::format("[5.0e-4, {:.10g}]", L + 3 * dx));
     Case c(dir);
     FluidSolver<2> s(c);
     std::vector<double> errors;
@@ -61,7 +62,8 @@ std::vector<double> profileErrors(int across, const std::vector<double>& times) 
             const double y = (k + 0.5) * dx;
             sum += std::pow(l.first / l.second - series(y, time), 2);
             if (std::getenv("TFSPH_TEST_VERBOSE"))
-                std::printf("  y/L %.4f  v/v0 %.5f  exact %.5f\n", y / L, l.first / l.second / v0, series(y, time) / v0);
+                std::printf("  y/L %.4f  v/v0 %.5f  exact %.5f\n", y / L, l.first / l.second / v0,
+                            series(y, time) / v0);
         }
         errors.push_back(std::sqrt(sum / layers.size()) / v0);
         std::printf("poiseuille %d across: t = %.4f s, L2 error %.3f %% of v0\n", across, time,

@@ -16,7 +16,8 @@ TankShape<D>::TankShape(const Dictionary& dict)
     for (const auto& s : dict.get<std::vector<std::string>>("open")) {
         auto it = std::find(sides.begin(), sides.end(), s);
         if (it == sides.end())
-            dict.fail("open", fmt::format("unknown side '{}'; allowed: {}", s, fmt::join(sides, ", ")));
+            dict.fail("open",
+                      fmt::format("unknown side '{}'; allowed: {}", s, fmt::join(sides, ", ")));
         open_[it - sides.begin()] = true;
     }
     for (int d = 0; d < D; ++d)
@@ -42,6 +43,7 @@ template <int D> std::vector<Vec<D>> TankShape<D>::generate(const ShapeContext& 
 template class TankShape<2>;
 template class TankShape<3>;
 
-TFSPH_REGISTER_DIM(Shape, TankShape, "tank", "layers of wall particles around a box, sides open as listed")
+TFSPH_REGISTER_DIM(Shape, TankShape, "tank",
+                   "layers of wall particles around a box, sides open as listed")
 
 } // namespace tfsph

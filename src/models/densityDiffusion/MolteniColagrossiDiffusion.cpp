@@ -9,6 +9,5 @@ MolteniColagrossiDiffusion::MolteniColagrossiDiffusion(const Dictionary& dict)
 
 TFSPH_REGISTER(DensityDiffusion, MolteniColagrossiDiffusion, "MolteniColagrossi",
                "delta-SPH, Molteni & Colagrossi (2009)")
-TFSPH_REGISTER(DensityDiffusion, NoDensityDiffusion, "none", "no density diffusion")
 
 } // namespace tfsph

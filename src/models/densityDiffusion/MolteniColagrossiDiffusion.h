@@ -14,10 +14,4 @@ private:
     double delta_;
 };
 
-class NoDensityDiffusion final : public DensityDiffusion {
-public:
-    explicit NoDensityDiffusion(const Dictionary&) {}
-    DensityDiffusionCoefficients coefficients() const override { return {}; }
-};
-
 } // namespace tfsph

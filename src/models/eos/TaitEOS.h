@@ -12,7 +12,9 @@ class TaitEOS final : public EquationOfStateBase<TaitEOS> {
 public:
     explicit TaitEOS(const Dictionary& dict);
     double gamma() const { return gamma_; }
-    double pressure(double rho) const override { return B_ * (std::pow(rho / rho0_, gamma_) - 1.0); }
+    double pressure(double rho) const override {
+        return B_ * (std::pow(rho / rho0_, gamma_) - 1.0);
+    }
     double density(double p) const override { return rho0_ * std::pow(1.0 + p / B_, 1.0 / gamma_); }
     double soundSpeed(double rho) const override {
         return c0_ * std::pow(rho / rho0_, 0.5 * (gamma_ - 1.0));

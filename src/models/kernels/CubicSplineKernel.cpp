@@ -22,9 +22,12 @@ double CubicSplineKernel::shapeDerivative(double q) const {
 
 double CubicSplineKernel::normalisation(int dim) const {
     switch (dim) {
-    case 1: return 2.0 / 3.0;
-    case 2: return 10.0 / (7.0 * M_PI);
-    default: return 1.0 / M_PI;
+    case 1:
+        return 2.0 / 3.0;
+    case 2:
+        return 10.0 / (7.0 * M_PI);
+    default:
+        return 1.0 / M_PI;
     }
 }
 

@@ -20,9 +20,12 @@ double WendlandC2Kernel::shapeDerivative(double q) const {
 
 double WendlandC2Kernel::normalisation(int dim) const {
     switch (dim) {
-    case 1: return 3.0 / 4.0;
-    case 2: return 7.0 / (4.0 * M_PI);
-    default: return 21.0 / (16.0 * M_PI);
+    case 1:
+        return 3.0 / 4.0;
+    case 2:
+        return 7.0 / (4.0 * M_PI);
+    default:
+        return 21.0 / (16.0 * M_PI);
     }
 }
 

@@ -15,19 +15,4 @@ public:
     virtual double nu() const = 0;
 };
 
-class MorrisLaminarViscosity final : public LaminarViscosity {
-public:
-    explicit MorrisLaminarViscosity(const Dictionary& dict);
-    double nu() const override { return nu_; }
-
-private:
-    double nu_;
-};
-
-class NoLaminarViscosity final : public LaminarViscosity {
-public:
-    explicit NoLaminarViscosity(const Dictionary&) {}
-    double nu() const override { return 0.0; }
-};
-
 } // namespace tfsph

@@ -12,6 +12,5 @@ MonaghanArtificialViscosity::MonaghanArtificialViscosity(const Dictionary& dict)
 
 TFSPH_REGISTER(ArtificialViscosity, MonaghanArtificialViscosity, "Monaghan",
                "Monaghan (1992) artificial viscosity, seed paper Eq. 18")
-TFSPH_REGISTER(ArtificialViscosity, NoArtificialViscosity, "none", "no artificial viscosity")
 
 } // namespace tfsph

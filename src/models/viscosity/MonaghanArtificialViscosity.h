@@ -14,10 +14,4 @@ private:
     ArtificialViscosityCoefficients c_;
 };
 
-class NoArtificialViscosity final : public ArtificialViscosity {
-public:
-    explicit NoArtificialViscosity(const Dictionary&) {}
-    ArtificialViscosityCoefficients coefficients() const override { return {}; }
-};
-
 } // namespace tfsph

@@ -1,4 +1,4 @@
-#include "models/viscosity/LaminarViscosity.h"
+#include "models/viscosity/MorrisLaminarViscosity.h"
 
 #include "core/Registry.h"
 
@@ -9,6 +9,5 @@ MorrisLaminarViscosity::MorrisLaminarViscosity(const Dictionary& dict)
 
 TFSPH_REGISTER(LaminarViscosity, MorrisLaminarViscosity, "MorrisLaminar",
                "laminar viscosity, Morris, Fox & Zhu (1997)")
-TFSPH_REGISTER(LaminarViscosity, NoLaminarViscosity, "none", "inviscid")
 
 } // namespace tfsph
