@@ -23,6 +23,9 @@ struct BrokenCase {
     std::vector<std::string> expected; ///< substrings of the message
 };
 
+// Shown by GoogleTest and CTest instead of the object's bytes.
+void PrintTo(const BrokenCase& c, std::ostream* os) { *os << c.name; }
+
 void set(const std::string& d, const std::string& f, const std::string& k, const std::string& v) {
     test::setKey(d, f, k, v);
 }
