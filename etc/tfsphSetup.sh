@@ -29,3 +29,8 @@ tfsph_build() {
     cmake --build "$TFSPH_BUILD" --parallel "$(nproc)"
     export PATH="$TFSPH_BUILD/applications:$PATH"
 }
+
+# OpenMP threads sleep at barriers instead of spinning: on a shared machine a spinning thread
+# takes the core another process (or thread) needs; docs/benchmarks.md measured 2 spinning
+# threads 5-25x slower than 1 thread on a loaded 2-core machine, passive ones as fast or faster.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
