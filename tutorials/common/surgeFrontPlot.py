@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Dam-break surge front Z(T) against Martin & Moyce (1952), n^2 = 2.
+"""Dam-break surge front Z(T) against Martin & Moyce (1952), n^2 = 2 (shared by the dam-break tutorials).
 
 Reads postProcessing/surgeFront.csv (t, x_front, T, Z; written by tfsphSurgeFront) and the RMS errors
 tfsphSurgeFront printed to log.tfsphSurgeFront, recomputes them as a check, and writes
@@ -72,11 +72,11 @@ def read_log(path):
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
-    case = os.path.basename(here)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--data", default=os.path.join(here, "../../tests/data/damBreak_MartinMoyce1952_n2.csv"))
-    ap.add_argument("--case", default=here)
+    ap.add_argument("--case", default=os.getcwd(), help="case directory (default: the current one)")
     args = ap.parse_args()
+    case = os.path.basename(os.path.abspath(args.case))
     pp = os.path.join(args.case, "postProcessing")
 
     sim = np.genfromtxt(os.path.join(pp, "surgeFront.csv"), delimiter=",", names=True)
