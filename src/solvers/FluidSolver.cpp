@@ -65,8 +65,16 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
     kernel_ = KernelTable(*kernelModel_, hdx_ * dx_, D);
     const int layers = static_cast<int>(std::ceil(kernel_.supportRadius() / dx_ - 1e-9));
     const ShapeContext ctx{dx_, layers};
+    buildGrid(geometry.sub("domain"), bcs);
+    const auto blocks = buildFluidBlocks(geometry, ctx);
+    buildWalls(geometry, bcs, ctx);
+    initialiseDensityAndMass(blocks);
+    maxMu_.assign(fluid_.size(), 0.0);
+    checkParticles();
+    checkOverlap();
+}
 
-    Dictionary domain = geometry.sub("domain");
+template <int D> void FluidSolver<D>::buildGrid(const Dictionary& domain, const Dictionary& bcs) {
     std::array<bool, D> periodic{};
     const std::vector<std::string> axes = {"x", "y", "z"};
     for (const auto& a : bcs.get<std::vector<std::string>>("periodic")) {
@@ -78,19 +86,20 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
     }
     grid_ = Grid<D>(domain.getVec<D>("min"), domain.getVec<D>("max"), kernel_.supportRadius(),
                     periodic);
+}
 
+template <int D>
+std::vector<typename FluidSolver<D>::FluidBlock>
+FluidSolver<D>::buildFluidBlocks(const Dictionary& geometry, const ShapeContext& ctx) {
     addFields(fluid_);
-    std::vector<double> surfaces;
-    std::vector<std::pair<std::size_t, std::size_t>> blockRanges;
-    Index nextId = 0;
+    std::vector<FluidBlock> blocks;
     const YAML::Node geometryDefaults = Defaults::dictionary("geometry");
     for (const auto& block : geometry.list("blocks", geometryDefaults["blockEntry"])) {
         auto phase = block.get<std::string>("phase");
         if (phase != phaseName_)
             block.fail("phase", fmt::format("unknown phase '{}'; phases of this case: {}", phase,
                                             phaseName_));
-        auto shape = Registry<Shape<D>>::instance().create(block, "shape");
-        auto pts = shape->generate(ctx);
+        auto pts = Registry<Shape<D>>::instance().create(block, "shape")->generate(ctx);
         const auto name = block.get<std::string>("name");
         if (pts.empty())
             block.fail(
@@ -98,17 +107,19 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
                 fmt::format("block '{}' holds no particles (is it smaller than particleSpacing?)",
                             name));
         checkInsideDomain(block, name, pts);
-        const bool hydro = block.get<bool>("hydrostatic");
-        std::size_t n0 = fluid_.size();
-        fluid_.append(pts, nextId);
-        nextId += static_cast<Index>(pts.size());
-        blockRanges.emplace_back(n0, fluid_.size());
-        surfaces.push_back(hydro ? -std::numeric_limits<double>::infinity()
-                                 : std::numeric_limits<double>::quiet_NaN());
+        const std::size_t first = fluid_.size();
+        fluid_.append(pts, nextId_);
+        nextId_ += static_cast<Index>(pts.size());
+        blocks.push_back({first, fluid_.size(), block.get<bool>("hydrostatic")});
     }
     if (fluid_.size() == 0)
         geometry.fail("blocks", "no fluid particles: the list of blocks is empty");
+    return blocks;
+}
 
+template <int D>
+void FluidSolver<D>::buildWalls(const Dictionary& geometry, const Dictionary& bcs,
+                                const ShapeContext& ctx) {
     for (const auto& w : geometry.list("walls")) {
         auto name = w.get<std::string>("name");
         for (const auto& existing : walls_)
@@ -121,44 +132,44 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         walls_.emplace_back(name);
         addFields(walls_.back());
         walls_.back().addVector("noSlipVelocity");
-        walls_.back().append(pts, nextId);
-        nextId += static_cast<Index>(pts.size());
-        Dictionary bc = bcs.sub(name);
+        walls_.back().append(pts, nextId_);
+        nextId_ += static_cast<Index>(pts.size());
         if (!bcs.has(name))
             bcs.fail(
                 name,
                 fmt::format("wall set '{}' (constant/geometry) has no boundary condition", name));
+        Dictionary bc = bcs.sub(name);
         wallInteraction_.push_back(
             Registry<BoundaryCondition>::instance().create(bc)->interaction());
         wallBcNames_.push_back(bc.get<std::string>("type"));
     }
     wallCells_.resize(walls_.size());
+}
 
-    // Hydrostatic start: p = rho0 |g| (surface - height), surface half a spacing above the top row.
-    const double g = gravity_.norm();
+template <int D>
+void FluidSolver<D>::initialiseDensityAndMass(const std::vector<FluidBlock>& blocks) {
+    // Hydrostatic start below each block's surface (half a spacing above its top row):
+    // p = p0 + rho0 |g| depth, p0 the EOS's background pressure (0 for Tait); the walls take the
+    // pressure of the highest hydrostatic surface.
+    const double g = gravity_.norm(), rho0 = eos_->rho0(), p0 = eos_->pressure(rho0);
     const Vec<D> up = g > 0 ? Vec<D>(-gravity_ / g) : Vec<D>::Zero();
-    double tankSurface = -std::numeric_limits<double>::infinity();
-    const double p0 = eos_->pressure(eos_->rho0()); // background pressure of the EOS (0 for Tait)
+    double wallSurface = -std::numeric_limits<double>::infinity();
     auto& rho = fluid_.scalar("density");
     const auto& x = fluid_.position();
-    for (std::size_t b = 0; b < blockRanges.size(); ++b) {
-        auto [b0, b1] = blockRanges[b];
+    for (const auto& b : blocks) {
         double surface = -std::numeric_limits<double>::infinity();
-        for (std::size_t i = b0; i < b1; ++i) surface = std::max(surface, x[i].dot(up) + 0.5 * dx_);
-        const bool hydro = std::isinf(surfaces[b]) && g > 0;
-        if (hydro) tankSurface = std::max(tankSurface, surface);
-        for (std::size_t i = b0; i < b1; ++i)
-            rho[i] = hydro ? eos_->density(p0 + eos_->rho0() * g * (surface - x[i].dot(up)))
-                           : eos_->rho0();
+        for (std::size_t i = b.first; i < b.last; ++i)
+            surface = std::max(surface, x[i].dot(up) + 0.5 * dx_);
+        const bool hydro = b.hydrostatic && g > 0;
+        if (hydro) wallSurface = std::max(wallSurface, surface);
+        for (std::size_t i = b.first; i < b.last; ++i)
+            rho[i] = hydro ? eos_->density(p0 + rho0 * g * (surface - x[i].dot(up))) : rho0;
     }
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-        auto& wr = walls_[w].scalar("density");
-        const auto& wx = walls_[w].position();
-        for (std::size_t i = 0; i < wr.size(); ++i) {
-            double depth =
-                std::isinf(tankSurface) ? 0.0 : std::max(0.0, tankSurface - wx[i].dot(up));
-            wr[i] = eos_->density(p0 + eos_->rho0() * g * depth);
-        }
+    for (auto& w : walls_) {
+        auto& wr = w.scalar("density");
+        const auto& wx = w.position();
+        for (std::size_t i = 0; i < wr.size(); ++i)
+            wr[i] = eos_->density(p0 + rho0 * g * std::max(0.0, wallSurface - wx[i].dot(up)));
     }
     // Mass consistent with the lattice: m = rho dx^D, so that V = m / rho = dx^D exactly and the
     // kernel sums of the initial state carry no error from the hydrostatic compression.
@@ -170,9 +181,6 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
         const auto& r = set->scalar("density");
         for (std::size_t i = 0; i < m.size(); ++i) m[i] = r[i] * volume;
     }
-    maxMu_.assign(fluid_.size(), 0.0);
-    checkParticles();
-    checkOverlap();
 }
 
 template <int D>

@@ -7,6 +7,7 @@
 
 #include "boundaries/BoundaryCondition.h"
 #include "core/CellList.h"
+#include "io/shapes/Shape.h"
 #include "models/densityDiffusion/DensityDiffusion.h"
 #include "models/eos/EquationOfState.h"
 #include "models/integrators/Integrator.h"
@@ -43,7 +44,15 @@ public:
 private:
     void readPhase(const Dictionary& phases);
     void readSchemes(const Dictionary& schemes);
+    struct FluidBlock {
+        std::size_t first, last; ///< particle range in the fluid set
+        bool hydrostatic;
+    };
     void buildParticles(const Dictionary& geometry, const Dictionary& bcs);
+    void buildGrid(const Dictionary& domain, const Dictionary& bcs);
+    std::vector<FluidBlock> buildFluidBlocks(const Dictionary& geometry, const ShapeContext& ctx);
+    void buildWalls(const Dictionary& geometry, const Dictionary& bcs, const ShapeContext& ctx);
+    void initialiseDensityAndMass(const std::vector<FluidBlock>& blocks);
     void addFields(ParticleSet<D>& set);
     template <bool AV, bool LAM, bool DIFF> void fluidRates();
     void wallRates(std::size_t w);
@@ -72,6 +81,7 @@ private:
     std::vector<std::string> wallBcNames_;
     CellList<D> fluidCells_;
     std::vector<CellList<D>> wallCells_;
+    Index nextId_ = 0;
     std::vector<double> maxMu_; ///< per fluid particle: max |h v.x/(r^2+eta^2)|, for the CFL
 };
 
