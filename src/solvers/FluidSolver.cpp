@@ -66,9 +66,9 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
     const int layers = static_cast<int>(std::ceil(kernel_.supportRadius() / dx_ - 1e-9));
     const ShapeContext ctx{dx_, layers};
     buildGrid(geometry.sub("domain"), bcs);
-    const auto blocks = buildFluidBlocks(geometry, ctx);
+    fluidBlocks_ = buildFluidBlocks(geometry, ctx);
     buildWalls(geometry, bcs, ctx);
-    initialiseDensityAndMass(blocks);
+    initialiseDensityAndMass(fluidBlocks_);
     maxMu_.assign(fluid_.size(), 0.0);
     checkParticles();
     checkOverlap();
@@ -110,7 +110,7 @@ FluidSolver<D>::buildFluidBlocks(const Dictionary& geometry, const ShapeContext&
         const std::size_t first = fluid_.size();
         fluid_.append(pts, nextId_);
         nextId_ += static_cast<Index>(pts.size());
-        blocks.push_back({first, fluid_.size(), block.get<bool>("hydrostatic")});
+        blocks.push_back({name, first, fluid_.size(), block.get<bool>("hydrostatic")});
     }
     if (fluid_.size() == 0)
         geometry.fail("blocks", "no fluid particles: the list of blocks is empty");
@@ -453,6 +453,8 @@ template <int D> std::size_t FluidSolver<D>::particleCount() const {
 
 template <int D> std::vector<BlockCount> FluidSolver<D>::blocks() const {
     std::vector<BlockCount> out{{fluid_.name(), "phase " + phaseName_, fluid_.size()}};
+    for (const auto& b : fluidBlocks_)
+        out.push_back({"  " + b.name, "geometry block", b.last - b.first});
     for (std::size_t w = 0; w < walls_.size(); ++w)
         out.push_back({walls_[w].name(), "wall (" + wallBcNames_[w] + ")", walls_[w].size()});
     return out;

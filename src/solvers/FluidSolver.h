@@ -45,7 +45,8 @@ private:
     void readPhase(const Dictionary& phases);
     void readSchemes(const Dictionary& schemes);
     struct FluidBlock {
-        std::size_t first, last; ///< particle range in the fluid set
+        std::string name;
+        std::size_t first, last; ///< particle range in the fluid set (before any sort)
         bool hydrostatic;
     };
     void buildParticles(const Dictionary& geometry, const Dictionary& bcs);
@@ -77,6 +78,7 @@ private:
     Grid<D> grid_;
     ParticleSet<D> fluid_{"water"};
     std::vector<ParticleSet<D>> walls_;
+    std::vector<FluidBlock> fluidBlocks_;
     std::vector<WallInteraction> wallInteraction_;
     std::vector<std::string> wallBcNames_;
     CellList<D> fluidCells_;
