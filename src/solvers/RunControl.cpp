@@ -37,8 +37,11 @@ std::string clock(double seconds) {
     return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
 }
 
-/// Particle-steps per second per thread measured by benchmarks/ (docs/performance.md).
-constexpr double kBenchmarkedParticleStepsPerThread = 1.0e6;
+/// Pair-loop passes per particle and second on one thread, and the share of a further thread
+/// that the run gains, from the dam-break benchmark (benchmarks/damBreak2D.py,
+/// docs/benchmarks.md: about 1e6 symplectic particle-steps/s on 1 thread, 1.7x on 2).
+constexpr double kParticlePassesPerSecond = 2.0e6;
+constexpr double kParallelEfficiency = 0.7;
 } // namespace
 
 std::vector<std::string> sceneReport(const Case& c, const Solver& solver,
@@ -50,14 +53,15 @@ std::vector<std::string> sceneReport(const Case& c, const Solver& solver,
     const double dt = solver.estimatedTimeStep();
     const double steps = std::ceil(control.endTime / dt);
     const double pairSteps = steps * static_cast<double>(solver.particleCount());
-    const double rate = kBenchmarkedParticleStepsPerThread * omp_get_max_threads() /
+    const int threads = omp_get_max_threads();
+    const double rate = kParticlePassesPerSecond * (1.0 + kParallelEfficiency * (threads - 1)) /
                         solver.rateEvaluationsPerStep();
     out.push_back(fmt::format(
         "  total {} particles; estimated dt {:.4g} s, about {:.0f} steps to endTime {} s",
         solver.particleCount(), dt, steps, control.endTime));
     out.push_back(
         fmt::format("  cost to endTime: {:.3g} particle-steps, about {:.1f} min on {} thread(s)",
-                    pairSteps, pairSteps / rate / 60.0, omp_get_max_threads()));
+                    pairSteps, pairSteps / rate / 60.0, threads));
     out.push_back(fmt::format("  output: {}/VTK/{}.pvd every {} s", c.dir(), c.name(),
                               control.writeInterval));
     return out;
