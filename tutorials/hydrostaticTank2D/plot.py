@@ -13,12 +13,13 @@ Exit status 1 if either fails.
 import argparse
 import os
 import re
-import shutil
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
+from tfsphCase import app, write_times  # noqa: E402
 
 import matplotlib
 
@@ -40,19 +41,6 @@ def vector(text, pattern):
     if not m:
         sys.exit(f"plot.py: no match for '{pattern}'")
     return [float(v) for v in m.group(1).split(",")]
-
-
-def app(name, case):
-    exe = shutil.which(name) or os.path.join(case, "../../build/applications", name)
-    if not os.path.exists(exe):
-        sys.exit(f"plot.py: {name} not found on PATH or in ../../build/applications")
-    return exe
-
-
-def write_times(case, block):
-    name = os.path.basename(os.path.abspath(case))
-    root = ET.parse(os.path.join(case, "VTK", name + ".pvd")).getroot()
-    return sorted({float(d.get("timestep")) for d in root.iter("DataSet") if d.get("name") == block})
 
 
 def main():

@@ -17,12 +17,13 @@ time, <= 1 % at steady state (t = 1 s). Exit status 1 if any fails.
 """
 import argparse
 import os
-import shutil
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
+from tfsphCase import app, write_times  # noqa: E402
 
 import matplotlib
 
@@ -42,19 +43,6 @@ def series(y, t, terms=200):
         v = v - 4 * F * L * L / (NU * np.pi ** 3 * k ** 3) * np.sin(np.pi * y * k / L) * np.exp(
             -k * k * np.pi ** 2 * NU * t / (L * L))
     return v
-
-
-def app(name, case):
-    exe = shutil.which(name) or os.path.join(case, "../../build/applications", name)
-    if not os.path.exists(exe):
-        sys.exit(f"plot.py: {name} not found on PATH or in ../../build/applications")
-    return exe
-
-
-def write_times(case, block):
-    name = os.path.basename(os.path.abspath(case))
-    root = ET.parse(os.path.join(case, "VTK", name + ".pvd")).getroot()
-    return sorted({float(d.get("timestep")) for d in root.iter("DataSet") if d.get("name") == block})
 
 
 def particle_spacing(case):
