@@ -33,13 +33,15 @@ YAML::Node loadDefaults(const std::string& name) {
     auto it = cache.find(name);
     if (it != cache.end()) return it->second;
     fs::path file = fs::path(Defaults::etcDir()) / "defaults" / (name + ".yaml");
+    if (!fs::exists(file))
+        inputError("{}: the defaults of '{}' are missing (the etc directory in use is {}; set "
+                   "TFSPH_ETC to tfsph's etc directory)",
+                   file.string(), name, Defaults::etcDir());
     YAML::Node node;
-    if (fs::exists(file)) {
-        try {
-            node = YAML::LoadFile(file.string());
-        } catch (const YAML::Exception& e) {
-            inputError("{}: malformed defaults file: {}", file.string(), e.what());
-        }
+    try {
+        node = YAML::LoadFile(file.string());
+    } catch (const YAML::Exception& e) {
+        inputError("{}: malformed defaults file: {}", file.string(), e.what());
     }
     cache[name] = node;
     return node;

@@ -24,7 +24,9 @@ struct BrokenCase {
 };
 
 // Shown by GoogleTest and CTest instead of the object's bytes.
-void PrintTo(const BrokenCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BrokenCase& c, std::ostream* os) {
+    *os << c.name;
+}
 
 void set(const std::string& d, const std::string& f, const std::string& k, const std::string& v) {
     test::setKey(d, f, k, v);
@@ -134,6 +136,23 @@ TEST(BadInputApplication, ExitsOneWithMessageAndNoSignal) {
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("constant/phaseProperties:"), std::string::npos) << text;
     EXPECT_FALSE(test::fs::exists(dir + "/VTK"));
+}
+
+} // namespace
+
+namespace {
+
+TEST(BadInputApplication, MissingDefaultsAreNamedNotSilentlyRequired) {
+    auto dir = test::copyTutorial("damBreak2D", "bad_etc");
+    std::string cmd = "TFSPH_ETC=" + dir + "/noEtc " + std::string(TFSPH_TEST_BIN_DIR) +
+                      "/tfsphCheckCase -case " + dir + " > " + dir + "/out.txt 2>&1";
+    int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    std::ifstream in(dir + "/out.txt");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("defaults of 'controlDict' are missing"), std::string::npos) << text;
+    EXPECT_NE(text.find("TFSPH_ETC"), std::string::npos) << text;
 }
 
 } // namespace
