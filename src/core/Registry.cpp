@@ -8,12 +8,17 @@ RegistryIndex& RegistryIndex::instance() {
 }
 
 void RegistryIndex::add(const std::string& category, Lister lister) {
-    listers_[category] = std::move(lister);
+    listers_[category].push_back(std::move(lister));
 }
 
 std::map<std::string, std::vector<RegistryEntryInfo>> RegistryIndex::all() const {
     std::map<std::string, std::vector<RegistryEntryInfo>> out;
-    for (const auto& kv : listers_) out[kv.first] = kv.second();
+    for (const auto& [category, listers] : listers_) {
+        std::map<std::string, RegistryEntryInfo> byName; // one line per name for 2D and 3D tables
+        for (const auto& lister : listers)
+            for (auto& e : lister()) byName.emplace(e.name, std::move(e));
+        for (auto& kv : byName) out[category].push_back(std::move(kv.second));
+    }
     return out;
 }
 

@@ -32,7 +32,7 @@ public:
     static std::string& currentOrigin();
 
 private:
-    std::map<std::string, Lister> listers_;
+    std::map<std::string, std::vector<Lister>> listers_; ///< several for 2D and 3D tables
 };
 
 /// Selection table for models of interface `Base`, constructed from a Dictionary.
