@@ -47,9 +47,16 @@ Case::Case(const std::string& dir)
 }
 
 void Case::checkAllKeysUsed() const {
+    std::vector<std::string> problems; // every file's unknown keys at once, not one file per run
     for (const Dictionary* d :
-         {&controlDict_, &sphSchemes_, &phaseProperties_, &geometry_, &boundaryConditions_})
-        d->checkAllKeysUsed();
+         {&controlDict_, &sphSchemes_, &phaseProperties_, &geometry_, &boundaryConditions_}) {
+        try {
+            d->checkAllKeysUsed();
+        } catch (const InputError& e) {
+            problems.push_back(e.what());
+        }
+    }
+    if (!problems.empty()) inputError("{}", fmt::join(problems, "\n"));
 }
 
 } // namespace tfsph

@@ -125,7 +125,10 @@ void FluidSolver<D>::buildWalls(const Dictionary& geometry, const Dictionary& bc
         for (const auto& existing : walls_)
             if (existing.name() == name)
                 w.fail("name", fmt::format("wall set '{}' is defined twice", name));
-        if (name == phaseName_) w.fail("name", "a wall set cannot take the name of a phase");
+        if (name == phaseName_ || name == "periodic")
+            w.fail("name", fmt::format("a wall set cannot be named '{}' (a phase or a key of "
+                                       "constant/boundaryConditions)",
+                                       name));
         auto pts = Registry<Shape<D>>::instance().create(w, "shape")->generate(ctx);
         if (pts.empty()) w.fail("name", fmt::format("wall set '{}' holds no particles", name));
         checkInsideDomain(w, name, pts);

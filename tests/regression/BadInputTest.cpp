@@ -47,6 +47,16 @@ std::vector<BrokenCase> corpus() {
         {"typo",
          [](auto d) { set(d, "system/controlDict", "writeIntervall", "0.1"); },
          {"system/controlDict:", "unknown key 'writeIntervall'", "did you mean 'writeInterval'"}},
+        {"typosInTwoFiles",
+         [](auto d) {
+             set(d, "system/controlDict", "endTim", "1");
+             set(d, "system/sphSchemes", "cfll", "0.2");
+         },
+         {"system/controlDict:", "unknown key 'endTim'", "system/sphSchemes:", "unknown key 'cfll'",
+          "did you mean 'cfl'"}},
+        {"wallNamedLikeAKey",
+         [](auto d) { set(d, "constant/geometry", "walls[0].name", "periodic"); },
+         {"constant/geometry:", "cannot be named 'periodic'"}},
         {"wrongType",
          [](auto d) { set(d, "constant/geometry", "particleSpacing", "fine"); },
          {"constant/geometry:", "particleSpacing", "expected a number", "'fine'"}},
