@@ -262,6 +262,7 @@ template <int D> template <bool AV, bool LAM, bool DIFF> void FluidSolver<D>::fl
         diffusion_.hydrostaticCorrection ? eos_->rho0() / (eos_->c0() * eos_->c0()) : 0.0;
     const Vec<D> g = gravity_;
     maxMu_.resize(x.size());
+    const auto walls = wallViews(); // field pointers looked up once, not per particle
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -292,39 +293,43 @@ template <int D> template <bool AV, bool LAM, bool DIFF> void FluidSolver<D>::fl
                 di -= dcoef * 2.0 * ((rhoj - rhoi) - rhoH) * F * mj / rhoj;
             }
         });
-        for (std::size_t w = 0; w < walls_.size(); ++w) {
-            const auto& wx = walls_[w].position();
-            const auto& wv = walls_[w].vector("velocity");
-            const auto& wrho = walls_[w].scalar("density");
-            const auto& wp = walls_[w].scalar("pressure");
-            const auto& wc = walls_[w].scalar("soundSpeed");
-            const auto& wm = walls_[w].scalar("mass");
-            const auto& wvNoSlip = walls_[w].vector("noSlipVelocity");
-            const bool avWall = AV && av_.walls, lamWall = LAM && wallInteraction_[w].noSlip;
-            wallCells_[w].forCandidates(
-                xi, wx.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
-                    if (r2 >= R2) return;
-                    double wk, F;
-                    kernel_.eval(r2, wk, F);
-                    const Vec<D> vij = vi - wv[j];
-                    const double vr = vij.dot(dxv), mj = wm[j], rhoj = wrho[j];
-                    di += mj * vr * F;
-                    double coef = pi + wp[j] / (rhoj * rhoj);
-                    const double mu = h * vr / (r2 + eta2);
-                    mui = std::max(mui, std::abs(mu));
-                    if (avWall && vr < 0)
-                        coef += (-alpha * 0.5 * (ci + wc[j]) * mu + beta * mu * mu) /
-                                (0.5 * (rhoi + rhoj));
-                    ai -= (mj * coef * F) * dxv;
-                    if (lamWall)
-                        ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * F) *
-                              Vec<D>(vi - wvNoSlip[j]);
-                });
+        for (const auto& wall : walls) {
+            const bool avWall = AV && av_.walls, lamWall = LAM && wall.noSlip;
+            wall.cells->forCandidates(xi, wall.x, [&](std::size_t j, const Vec<D>& dxv, double r2) {
+                if (r2 >= R2) return;
+                double wk, F;
+                kernel_.eval(r2, wk, F);
+                const Vec<D> vij = vi - wall.v[j];
+                const double vr = vij.dot(dxv), mj = wall.m[j], rhoj = wall.rho[j];
+                di += mj * vr * F;
+                double coef = pi + wall.p[j] / (rhoj * rhoj);
+                const double mu = h * vr / (r2 + eta2);
+                mui = std::max(mui, std::abs(mu));
+                if (avWall && vr < 0)
+                    coef += (-alpha * 0.5 * (ci + wall.c[j]) * mu + beta * mu * mu) /
+                            (0.5 * (rhoi + rhoj));
+                ai -= (mj * coef * F) * dxv;
+                if (lamWall)
+                    ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * F) *
+                          Vec<D>(vi - wall.vNoSlip[j]);
+            });
         }
         acc[i] = ai + g;
         drho[i] = di;
         maxMu_[i] = mui;
     }
+}
+
+template <int D> std::vector<typename FluidSolver<D>::WallView> FluidSolver<D>::wallViews() const {
+    std::vector<WallView> out;
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        const auto& set = walls_[w];
+        out.push_back({&wallCells_[w], set.position().data(), set.vector("velocity").data(),
+                       set.vector("noSlipVelocity").data(), set.scalar("density").data(),
+                       set.scalar("pressure").data(), set.scalar("soundSpeed").data(),
+                       set.scalar("mass").data(), wallInteraction_[w].noSlip});
+    }
+    return out;
 }
 
 template <int D> void FluidSolver<D>::wallRates(std::size_t w) {

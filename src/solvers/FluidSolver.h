@@ -55,6 +55,14 @@ private:
     void buildWalls(const Dictionary& geometry, const Dictionary& bcs, const ShapeContext& ctx);
     void initialiseDensityAndMass(const std::vector<FluidBlock>& blocks);
     void addFields(ParticleSet<D>& set);
+    /// The fields of one wall set that the fluid pair loop reads.
+    struct WallView {
+        const CellList<D>* cells;
+        const Vec<D>*x, *v, *vNoSlip;
+        const double *rho, *p, *c, *m;
+        bool noSlip;
+    };
+    std::vector<WallView> wallViews() const;
     template <bool AV, bool LAM, bool DIFF> void fluidRates();
     void wallRates(std::size_t w);
     void checkParticles() const;
