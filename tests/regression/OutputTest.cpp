@@ -1,7 +1,8 @@
 // Output and user experience: the solver writes VTK/<case>.pvd listing one named block per
 // phase and wall set, each .vtp readable by VTK's reader with the documented arrays (velocity
 // as a 3-vector, pressure, density, mass, id), no temporary files left behind, a log file,
-// and plain progress lines when the output is not a terminal.
+// plain progress lines when the output is not a terminal and one line rewritten in place on a
+// terminal.
 
 #include "io/VtkInput.h"
 
@@ -70,6 +71,21 @@ TEST(Output, PvdBlocksAndArraysReadBackWithVtk) {
     const std::string out = readAll(dir + "/stdout.txt");
     EXPECT_NE(out.find("ETA"), std::string::npos) << "plain progress lines off a terminal";
     EXPECT_EQ(out.find('\r'), std::string::npos) << "no carriage returns off a terminal";
+}
+
+TEST(Output, ProgressLineIsRewrittenInPlaceOnATerminal) {
+    if (std::system("command -v script > /dev/null") != 0) GTEST_SKIP() << "no script(1)";
+    auto dir = test::copyTutorial("damBreak2D", "terminal");
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");
+    std::string cmd = "script -qc '" + std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " +
+                      dir + " -maxSteps 1500' " + dir + "/tty.txt > /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const std::string tty = readAll(dir + "/tty.txt");
+    EXPECT_NE(tty.find("\rt = "), std::string::npos) << "progress starts with a carriage return";
+    EXPECT_NE(tty.find("\x1b[K"), std::string::npos) << "and clears the rest of the line";
+    const std::string log = readAll(dir + "/log.tfsphSolver");
+    EXPECT_EQ(log.find("ETA"), std::string::npos) << "the in-place line is not copied to the log";
+    EXPECT_NE(log.find("End: t = "), std::string::npos);
 }
 
 TEST(Output, ListModelsShowsEveryCategoryAndOrigin) {
