@@ -19,6 +19,11 @@ namespace {
 template <int D>
 std::map<Index, std::vector<double>> runWith(const std::string& dir, int threads, int steps) {
     omp_set_num_threads(threads);
+    int running = 0;
+#pragma omp parallel
+#pragma omp single
+    running = omp_get_num_threads();
+    EXPECT_EQ(running, threads) << "the comparison needs the thread count it asks for";
     Case c(dir);
     FluidSolver<D> s(c);
     for (int k = 0; k < steps; ++k) s.advance(std::numeric_limits<double>::infinity());
