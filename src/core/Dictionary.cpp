@@ -10,9 +10,6 @@ namespace allowed {
 Allowed<double> positive() {
     return {[](const double& v) { return v > 0; }, "> 0"};
 }
-Allowed<double> nonNegative() {
-    return {[](const double& v) { return v >= 0; }, ">= 0"};
-}
 Allowed<double> range(double lo, double hi, bool loOpen, bool hiOpen) {
     std::string text = fmt::format("{}{}, {}{}", loOpen ? "(" : "[", lo, hi, hiOpen ? ")" : "]");
     return {
@@ -91,13 +88,6 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& di
 bool Dictionary::has(const std::string& key) const {
     const YAML::Node& n = node_;
     return n.IsMap() && n[key].IsDefined();
-}
-
-std::vector<std::string> Dictionary::keys() const {
-    std::vector<std::string> out;
-    if (node_.IsMap())
-        for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
-    return out;
 }
 
 YAML::Node Dictionary::lookup(const std::string& key, bool& fromDefaults) const {

@@ -24,7 +24,6 @@ template <class T> struct Allowed {
 
 namespace allowed {
 Allowed<double> positive();
-Allowed<double> nonNegative();
 Allowed<double> range(double lo, double hi, bool loOpen, bool hiOpen);
 Allowed<int> atLeast(int lo);
 Allowed<std::string> oneOf(std::vector<std::string> names);
@@ -40,7 +39,6 @@ public:
                                  YAML::Node defaults = YAML::Node());
 
     bool has(const std::string& key) const;
-    std::vector<std::string> keys() const;
 
     /// Value of `key`; falls back to the default from etc/, else the key is required.
     template <class T> T get(const std::string& key) const;

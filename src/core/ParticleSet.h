@@ -37,8 +37,6 @@ public:
         a.resize(size(), Vec<D>::Zero());
         return a;
     }
-    bool hasScalar(const std::string& f) const { return scalars_.count(f) > 0; }
-    bool hasVector(const std::string& f) const { return vectors_.count(f) > 0; }
 
     ScalarField& scalar(const std::string& f) { return find(scalars_, f); }
     const ScalarField& scalar(const std::string& f) const { return find(scalars_, f); }
