@@ -19,3 +19,16 @@ def write_times(case, block):
     name = os.path.basename(os.path.abspath(case))
     root = ET.parse(os.path.join(case, "VTK", name + ".pvd")).getroot()
     return sorted({float(d.get("timestep")) for d in root.iter("DataSet") if d.get("name") == block})
+
+
+def case_from_args(doc, default_case):
+    """Parses --case (default: the script's tutorial); returns (case dir, case name,
+    postProcessing dir, which is created)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
+    ap.add_argument("--case", default=default_case)
+    case = os.path.abspath(ap.parse_args().case)
+    pp = os.path.join(case, "postProcessing")
+    os.makedirs(pp, exist_ok=True)
+    return case, os.path.basename(case), pp

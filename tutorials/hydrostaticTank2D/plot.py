@@ -10,7 +10,6 @@ particles farther than 2h from the walls (side walls and floor) and more than h 
 surface, h = hdx * dx from the dictionaries. Tolerance: L2 = sqrt(mean e^2) <= 1 %, max |e| <= 3 %.
 Exit status 1 if either fails.
 """
-import argparse
 import os
 import re
 import subprocess
@@ -19,7 +18,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
-from tfsphCase import app, write_times  # noqa: E402
+from tfsphCase import app, case_from_args, write_times  # noqa: E402
 
 import matplotlib
 
@@ -44,14 +43,7 @@ def vector(text, pattern):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--case", default=here)
-    args = ap.parse_args()
-    case = os.path.abspath(args.case)
-    name = os.path.basename(case)
-    pp = os.path.join(case, "postProcessing")
-    os.makedirs(pp, exist_ok=True)
+    case, name, pp = case_from_args(__doc__, os.path.dirname(os.path.abspath(__file__)))
 
     geometry = open(os.path.join(case, "constant/geometry")).read()
     schemes = open(os.path.join(case, "system/sphSchemes")).read()

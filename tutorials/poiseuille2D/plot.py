@@ -15,7 +15,6 @@ Metric (/work/shared/validation/poiseuille_Morris1997.md, same as tests/validati
 L2 over the layers of (v_layer - v_exact), relative to v0 = F L^2 / (8 nu). Tolerance: <= 2 % at every
 time, <= 1 % at steady state (t = 1 s). Exit status 1 if any fails.
 """
-import argparse
 import os
 import subprocess
 import sys
@@ -23,7 +22,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
-from tfsphCase import app, write_times  # noqa: E402
+from tfsphCase import app, case_from_args, write_times  # noqa: E402
 
 import matplotlib
 
@@ -53,14 +52,7 @@ def particle_spacing(case):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--case", default=here)
-    args = ap.parse_args()
-    case = os.path.abspath(args.case)
-    name = os.path.basename(case)
-    pp = os.path.join(case, "postProcessing")
-    os.makedirs(pp, exist_ok=True)
+    case, name, pp = case_from_args(__doc__, os.path.dirname(os.path.abspath(__file__)))
     assert abs(series(L / 2, 0.0225) - 4.4655e-6) < 1e-9 and abs(series(L / 4, 0.225) - 1.6770e-5) < 1e-9
 
     dx = particle_spacing(case)
