@@ -6,4 +6,5 @@
 # walls:  list of {name, shape, ...shape keys}
 walls: []
 blockEntry:          # defaults of each entry of blocks
-  hydrostatic: true  # start at hydrostatic density below the block's top surface
+  hydrostatic: true  # water blocks: start at hydrostatic density below the block's top surface
+  initialStress: []  # soil blocks: [xx, yy, zz, xy] (2D) or [xx, yy, zz, xy, xz, yz] (3D) [Pa]; [] = zero

@@ -18,6 +18,16 @@ densityDiffusion:
 timeIntegration:
   Symplectic: {}
   Verlet: {eulerEvery: 40}   # an Euler step every eulerEvery steps
+soilLaw:
+  linearElastic: {}          # E [Pa], nu [-] required
+  DruckerPragerAssociated: {cohesion: 0, fit: auto}     # + E, nu, frictionAngle [deg] required
+  DruckerPragerNonAssociated: {cohesion: 0, fit: auto, dilatancyAngle: 0}  # cohesion [Pa], dilatancyAngle [deg]
+dilatancy:
+  none: {}
+  PailhaPouliquen: {K3: 4.09}  # K3 [-] (Pailha & Pouliquen 2009); phiEq [-] required
+artificialStress:
+  none: {}
+  MonaghanGray: {epsilon: 0.3, exponent: 4}   # epsilon [-], exponent n [-] (Gray et al. 2001)
 boundaryCondition:
   dynamic: {clampDensity: true, noSlip: true}
 shape:

@@ -10,6 +10,9 @@ namespace allowed {
 Allowed<double> positive() {
     return {[](const double& v) { return v > 0; }, "> 0"};
 }
+Allowed<double> nonNegative() {
+    return {[](const double& v) { return v >= 0; }, ">= 0"};
+}
 Allowed<double> range(double lo, double hi, bool loOpen, bool hiOpen) {
     std::string text = fmt::format("{}{}, {}{}", loOpen ? "(" : "[", lo, hi, hiOpen ? ")" : "]");
     return {

@@ -24,6 +24,7 @@ template <class T> struct Allowed {
 
 namespace allowed {
 Allowed<double> positive();
+Allowed<double> nonNegative();
 Allowed<double> range(double lo, double hi, bool loOpen, bool hiOpen);
 Allowed<int> atLeast(int lo);
 Allowed<std::string> oneOf(std::vector<std::string> names);

@@ -33,6 +33,21 @@ void commit(const std::string& tmp, const std::string& path) {
     fs::rename(tmp, path, ec);
     if (ec) runError("cannot rename {} to {}: {}", tmp, path, ec.message());
 }
+/// A nine-component point array (ParaView shows it as a tensor with its invariants).
+template <int D>
+void addTensor(vtkPolyData& poly, const ParticleSet<D>& set, const TensorOutput& t) {
+    const auto n = static_cast<vtkIdType>(set.size());
+    std::array<const double*, 9> c{};
+    for (int k = 0; k < 9; ++k)
+        c[k] = t.components[k].empty() ? nullptr : set.scalar(t.components[k]).data();
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(t.name.c_str());
+    a->SetNumberOfComponents(9);
+    a->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+        for (int k = 0; k < 9; ++k) a->SetComponent(i, k, c[k] ? c[k][i] : 0.0);
+    poly.GetPointData()->AddArray(a);
+}
 } // namespace
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
@@ -48,7 +63,8 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 
 template <int D>
 void writeVtp(const std::string& path, const ParticleSet<D>& set,
-              const std::vector<std::string>& scalars, const std::vector<std::string>& vectors) {
+              const std::vector<std::string>& scalars, const std::vector<std::string>& vectors,
+              const std::vector<TensorOutput>& tensors) {
     const auto n = static_cast<vtkIdType>(set.size());
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -91,6 +107,7 @@ void writeVtp(const std::string& path, const ParticleSet<D>& set,
         }
         poly->GetPointData()->AddArray(a);
     }
+    for (const auto& t : tensors) addTensor(*poly, set, t);
 
     std::string tmp = temporaryName(path);
     vtkNew<vtkXMLPolyDataWriter> writer;
@@ -104,9 +121,11 @@ void writeVtp(const std::string& path, const ParticleSet<D>& set,
 }
 
 template void writeVtp<2>(const std::string&, const ParticleSet<2>&,
-                          const std::vector<std::string>&, const std::vector<std::string>&);
+                          const std::vector<std::string>&, const std::vector<std::string>&,
+                          const std::vector<TensorOutput>&);
 template void writeVtp<3>(const std::string&, const ParticleSet<3>&,
-                          const std::vector<std::string>&, const std::vector<std::string>&);
+                          const std::vector<std::string>&, const std::vector<std::string>&,
+                          const std::vector<TensorOutput>&);
 
 PvdCollection::PvdCollection(std::string dir, std::string caseName)
     : dir_(std::move(dir)), caseName_(std::move(caseName)) {

@@ -5,15 +5,24 @@
 
 #include "core/ParticleSet.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace tfsph {
 
-/// Writes `set` (positions, every scalar and vector field listed, and "id") to `path`.
+/// A tensor point array assembled from scalar fields: the nine components row by row, each a
+/// field name or "" for a zero component.
+struct TensorOutput {
+    std::string name;
+    std::array<std::string, 9> components;
+};
+
+/// Writes `set` (positions, every scalar, vector and tensor field listed, and "id") to `path`.
 template <int D>
 void writeVtp(const std::string& path, const ParticleSet<D>& set,
-              const std::vector<std::string>& scalars, const std::vector<std::string>& vectors);
+              const std::vector<std::string>& scalars, const std::vector<std::string>& vectors,
+              const std::vector<TensorOutput>& tensors = {});
 
 /// Writes `text` to `path` atomically (temporary file in the same directory, then rename).
 void writeFileAtomically(const std::string& path, const std::string& text);

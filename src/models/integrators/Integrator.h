@@ -1,7 +1,8 @@
 #pragma once
 // Time integrators. A solver exposes its state as an IntegrationSystem: the particle sets with
-// their "velocity", "density", "acceleration" and "densityRate" fields, a way to evaluate the
-// rates at the current state, and the stable time step for them.
+// their "velocity", "density", "acceleration" and "densityRate" fields (plus any further
+// scalar fields with their rates, such as the soil stress), a way to evaluate the rates at the
+// current state, and the stable time step for them.
 
 #include "core/ParticleSet.h"
 
@@ -15,7 +16,13 @@ class Dictionary;
 template <int D> struct IntegratedSet {
     ParticleSet<D>* set;
     bool moving; ///< false for fixed walls: only their density is integrated
+    /// Further scalar fields integrated like density, each field `f` by its rate `f + "Rate"`.
+    std::vector<std::string> scalars = {};
 };
+
+inline std::string rateName(const std::string& field) {
+    return field + "Rate";
+}
 
 template <int D> class IntegrationSystem {
 public:

@@ -6,6 +6,24 @@
 
 namespace tfsph {
 
+namespace {
+/// One step of a further field, as for density: from the previous value over two steps, or an
+/// Euler step from the current one.
+template <int D> void leap(ParticleSet<D>& set, const std::string& f, double dt, bool euler) {
+    auto& q = set.scalar(f);
+    auto& prev = set.scalar(f + "Previous");
+    const auto& rate = set.scalar(rateName(f));
+    const double span = euler ? dt : 2.0 * dt;
+    const auto n = static_cast<std::ptrdiff_t>(q.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const double base = euler ? q[i] : prev[i];
+        prev[i] = q[i];
+        q[i] = base + span * rate[i];
+    }
+}
+} // namespace
+
 template <int D>
 VerletIntegrator<D>::VerletIntegrator(const Dictionary& dict)
     : eulerEvery_(dict.get<int>("eulerEvery", allowed::atLeast(1))) {}
@@ -14,6 +32,7 @@ template <int D> void VerletIntegrator<D>::prepare(IntegrationSystem<D>& system)
     for (auto& s : system.integratedSets()) {
         s.set->addScalar("densityPrevious");
         s.set->scalar("densityPrevious") = s.set->scalar("density");
+        for (const auto& f : s.scalars) s.set->addScalar(f + "Previous") = s.set->scalar(f);
         if (s.moving) {
             s.set->addVector("velocityPrevious");
             s.set->vector("velocityPrevious") = s.set->vector("velocity");
@@ -39,6 +58,7 @@ template <int D> double VerletIntegrator<D>::advance(IntegrationSystem<D>& syste
             rhoPrev[i] = rho[i];
             rho[i] = base + span * drho[i];
         }
+        for (const auto& f : s.scalars) leap(*s.set, f, dt, euler);
         if (!s.moving) continue;
         auto& x = s.set->position();
         auto& v = s.set->vector("velocity");

@@ -1,0 +1,24 @@
+#include "models/dilatancy/PailhaPouliquenDilatancy.h"
+
+#include "core/Registry.h"
+
+#include <cmath>
+
+namespace tfsph {
+
+PailhaPouliquenDilatancy::PailhaPouliquenDilatancy(const Dictionary& dict)
+    : K3_(dict.get<double>("K3", allowed::positive())),
+      phiEq_(dict.get<double>("phiEq", allowed::range(0.0, 1.0, true, true))) {}
+
+double PailhaPouliquenDilatancy::angle(double phi) const {
+    return std::atan(K3_ * (phi - phiEq_)); // Eq. 8
+}
+
+double PailhaPouliquenDilatancy::volumeFractionRate(double phi, double shearRate) const {
+    return -phi * K3_ * (phi - phiEq_) * shearRate; // Eq. 7
+}
+
+TFSPH_REGISTER(Dilatancy, PailhaPouliquenDilatancy, "PailhaPouliquen",
+               "critical-state dilatancy, Pailha & Pouliquen (2009), Eqs. 7-8")
+
+} // namespace tfsph

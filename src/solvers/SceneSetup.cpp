@@ -1,0 +1,102 @@
+#include "solvers/SceneSetup.h"
+
+#include "core/Registry.h"
+
+#include <algorithm>
+
+namespace tfsph {
+
+template <int D>
+Grid<D> buildGrid(const Dictionary& domain, const Dictionary& bcs, double support) {
+    std::array<bool, D> periodic{};
+    const std::vector<std::string> axes = {"x", "y", "z"};
+    for (const auto& a : bcs.get<std::vector<std::string>>("periodic")) {
+        auto it = std::find(axes.begin(), axes.begin() + D, a);
+        if (it == axes.begin() + D)
+            bcs.fail("periodic",
+                     fmt::format("unknown axis '{}'; allowed: x, y{}", a, D == 3 ? ", z" : ""));
+        periodic[it - axes.begin()] = true;
+    }
+    return Grid<D>(domain.getVec<D>("min"), domain.getVec<D>("max"), support, periodic);
+}
+
+template <int D>
+void checkInsideDomain(const Grid<D>& grid, const Dictionary& block, const std::string& name,
+                       const std::vector<Vec<D>>& pts) {
+    for (const auto& x : pts)
+        for (int d = 0; d < D; ++d)
+            if (x[d] < grid.lo()[d] || x[d] > grid.hi()[d])
+                block.fail("name",
+                           fmt::format("particles of '{}' lie outside the domain (a particle at "
+                                       "({:.6g})); enlarge domain in constant/geometry",
+                                       name, fmt::join(x.data(), x.data() + D, ", ")));
+}
+
+template <int D>
+WallSets<D> buildWallSets(const Dictionary& geometry, const Dictionary& bcs,
+                          const ShapeContext& ctx, const Grid<D>& grid,
+                          const std::vector<std::string>& reserved, Index& nextId) {
+    WallSets<D> out;
+    for (const auto& w : geometry.list("walls")) {
+        auto name = w.get<std::string>("name");
+        for (const auto& existing : out.sets)
+            if (existing.name() == name)
+                w.fail("name", fmt::format("wall set '{}' is defined twice", name));
+        if (name == "periodic" ||
+            std::find(reserved.begin(), reserved.end(), name) != reserved.end())
+            w.fail("name", fmt::format("a wall set cannot be named '{}' (a phase or a key of "
+                                       "constant/boundaryConditions)",
+                                       name));
+        auto pts = Registry<Shape<D>>::instance().create(w, "shape")->generate(ctx);
+        if (pts.empty()) w.fail("name", fmt::format("wall set '{}' holds no particles", name));
+        checkInsideDomain(grid, w, name, pts);
+        out.sets.emplace_back(name);
+        out.sets.back().append(pts, nextId);
+        nextId += static_cast<Index>(pts.size());
+        if (!bcs.has(name))
+            bcs.fail(
+                name,
+                fmt::format("wall set '{}' (constant/geometry) has no boundary condition", name));
+        Dictionary bc = bcs.sub(name);
+        out.interaction.push_back(
+            Registry<BoundaryCondition>::instance().create(bc)->interaction());
+        out.bcNames.push_back(bc.get<std::string>("type"));
+    }
+    return out;
+}
+
+template <int D>
+void checkOverlap(const Grid<D>& grid, const ParticleSet<D>& phase,
+                  const std::vector<ParticleSet<D>>& walls, double dx) {
+    const auto& x = phase.position();
+    const double limit2 = 0.25 * dx * dx;
+    for (const auto& wall : walls) {
+        ParticleSet<D> sorted = wall;
+        CellList<D> cells;
+        cells.build(grid, sorted);
+        const auto& wx = sorted.position();
+        for (std::size_t i = 0; i < x.size(); ++i)
+            cells.forCandidates(x[i], wx.data(), [&](std::size_t, const Vec<D>&, double r2) {
+                if (r2 < limit2)
+                    inputError("constant/geometry: {} particle at ({:.6g}) overlaps wall set '{}' "
+                               "(closer than half a particle spacing); move the block inside the "
+                               "walls",
+                               phase.name(), fmt::join(x[i].data(), x[i].data() + D, ", "),
+                               wall.name());
+            });
+    }
+}
+
+#define TFSPH_SCENE_SETUP(D)                                                                       \
+    template Grid<D> buildGrid<D>(const Dictionary&, const Dictionary&, double);                   \
+    template void checkInsideDomain<D>(const Grid<D>&, const Dictionary&, const std::string&,      \
+                                       const std::vector<Vec<D>>&);                                \
+    template WallSets<D> buildWallSets<D>(const Dictionary&, const Dictionary&,                    \
+                                          const ShapeContext&, const Grid<D>&,                     \
+                                          const std::vector<std::string>&, Index&);                \
+    template void checkOverlap<D>(const Grid<D>&, const ParticleSet<D>&,                           \
+                                  const std::vector<ParticleSet<D>>&, double);
+TFSPH_SCENE_SETUP(2)
+TFSPH_SCENE_SETUP(3)
+
+} // namespace tfsph

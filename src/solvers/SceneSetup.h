@@ -1,0 +1,43 @@
+#pragma once
+// The parts of building a scene that every solver shares: the cell grid of the domain with its
+// periodic axes, wall particle sets with their boundary conditions, and the checks that every
+// generated particle lies in the domain and no block overlaps a wall.
+
+#include "boundaries/BoundaryCondition.h"
+#include "core/CellList.h"
+#include "core/Dictionary.h"
+#include "io/shapes/Shape.h"
+
+#include <string>
+#include <vector>
+
+namespace tfsph {
+
+/// The cell grid of constant/geometry's `domain` with the periodic axes of
+/// constant/boundaryConditions.
+template <int D> Grid<D> buildGrid(const Dictionary& domain, const Dictionary& bcs, double support);
+
+/// An InputError naming `block` when a point of `pts` lies outside the grid's box.
+template <int D>
+void checkInsideDomain(const Grid<D>& grid, const Dictionary& block, const std::string& name,
+                       const std::vector<Vec<D>>& pts);
+
+template <int D> struct WallSets {
+    std::vector<ParticleSet<D>> sets;
+    std::vector<WallInteraction> interaction;
+    std::vector<std::string> bcNames;
+};
+
+/// Generates every entry of constant/geometry's `walls` with its boundary condition; a set may
+/// not take a name of `reserved` (the phases). Ids continue from `nextId`.
+template <int D>
+WallSets<D> buildWallSets(const Dictionary& geometry, const Dictionary& bcs,
+                          const ShapeContext& ctx, const Grid<D>& grid,
+                          const std::vector<std::string>& reserved, Index& nextId);
+
+/// An InputError when a particle of `phase` lies closer than dx/2 to a particle of a wall set.
+template <int D>
+void checkOverlap(const Grid<D>& grid, const ParticleSet<D>& phase,
+                  const std::vector<ParticleSet<D>>& walls, double dx);
+
+} // namespace tfsph

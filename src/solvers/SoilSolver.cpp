@@ -1,0 +1,538 @@
+#include "solvers/SoilSolver.h"
+
+#include "core/Defaults.h"
+#include "core/Log.h"
+#include "core/Registry.h"
+#include "io/VtkOutput.h"
+#include "io/shapes/Shape.h"
+#include "solvers/SceneSetup.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <utility>
+
+namespace tfsph {
+
+namespace {
+constexpr const char* kPlasticStrain = "plasticStrain";
+constexpr const char* kVolumeFraction = "phi";
+
+template <int D> Eigen::Matrix<double, D, D> inPlane(const Tensor3& t) {
+    return t.template topLeftCorner<D, D>();
+}
+
+template <int D> DeformationRate deformation(const Eigen::Matrix<double, D, D>& gradV) {
+    DeformationRate d;
+    d.strain.template topLeftCorner<D, D>() = 0.5 * (gradV + gradV.transpose());
+    d.spin.template topLeftCorner<D, D>() = 0.5 * (gradV - gradV.transpose());
+    return d;
+}
+
+/// |gamma dot| = sqrt(gamma_ij gamma_ij / 2) of the deviatoric strain rate (seed paper Eq. 7).
+double shearRate(const Tensor3& strainRate) {
+    const Tensor3 g = deviator(strainRate);
+    return std::sqrt(0.5 * g.cwiseProduct(g).sum());
+}
+} // namespace
+
+template <int D> Tensor3 SoilSolver<D>::stress(const ParticleSet<D>& set, std::size_t i) {
+    return loadTensor<D>(stressColumns<D>(set), i);
+}
+
+template <int D> SoilSolver<D>::SoilSolver(const Case& c) {
+    readPhase(c.phaseProperties());
+    readSchemes(c.sphSchemes());
+    buildParticles(c.geometry(), c.boundaryConditions());
+    integrator_->prepare(*this);
+    lastDt_ = estimatedTimeStep();
+    stateChanged();
+}
+
+template <int D> void SoilSolver<D>::readPhase(const Dictionary& phases) {
+    gravity_ = phases.getVec<D>("gravity");
+    Dictionary soil = phases.sub("soil");
+    rho0_ = soil.get<double>("rho0", allowed::positive());
+    Dictionary lawDict = soil.sub("law");
+    law_ = Registry<SoilLaw>::instance().create(lawDict);
+    lawName_ = lawDict.get<std::string>("type");
+    law_->setDimension(D);
+    soundSpeed_ = std::sqrt(law_->youngsModulus() / rho0_);
+    Dictionary dilatancyDict = soil.sub("dilatancy");
+    dilatancy_ = Registry<Dilatancy>::instance().create(dilatancyDict);
+    dilatancyName_ = dilatancyDict.get<std::string>("type");
+    // phi0 is required where the closure evolves it, and optional (output only) otherwise.
+    hasVolumeFraction_ = dilatancy_->evolves() || soil.has("phi0");
+    if (hasVolumeFraction_) phi0_ = soil.get<double>("phi0", allowed::range(0.0, 1.0, true, true));
+    dampingCoefficient_ = soil.get<double>("dampingCoefficient", allowed::nonNegative());
+    dampingEndTime_ = soil.get<double>("dampingEndTime", allowed::nonNegative());
+}
+
+template <int D> void SoilSolver<D>::readSchemes(const Dictionary& schemes) {
+    Dictionary kernelDict = schemes.sub("kernel");
+    kernelModel_ = Registry<Kernel>::instance().create(kernelDict);
+    kernelName_ = kernelDict.get<std::string>("type");
+    hdx_ = schemes.get<double>("hdx", allowed::range(0.5, 3.0, false, false));
+    cfl_ = schemes.get<double>("cfl", allowed::range(0.0, 1.0, true, false));
+    Dictionary integ = schemes.sub("timeIntegration");
+    integrator_ = Registry<Integrator<D>>::instance().create(integ);
+    integratorName_ = integ.get<std::string>("type");
+    Dictionary soil = schemes.sub("soil");
+    Dictionary avDict = soil.sub("artificialViscosity");
+    av_ = Registry<ArtificialViscosity>::instance().create(avDict)->coefficients();
+    avName_ = avDict.get<std::string>("type");
+    Dictionary stressDict = soil.sub("artificialStress");
+    artificialStress_ = Registry<ArtificialStress>::instance().create(stressDict)->coefficients();
+    stressName_ = stressDict.get<std::string>("type");
+    requestedTimeStep_ = soil.get<double>("timeStep", allowed::nonNegative());
+}
+
+template <int D> void SoilSolver<D>::addStressFields(ParticleSet<D>& set, bool rates) {
+    for (int k = 0; k < StressLayout<D>::count; ++k) {
+        set.addScalar(StressLayout<D>::names[k]);
+        if (rates) set.addScalar(rateName(StressLayout<D>::names[k]));
+    }
+}
+
+template <int D>
+void SoilSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary& bcs) {
+    dx_ = geometry.get<double>("particleSpacing", allowed::positive());
+    kernel_ = KernelTable(*kernelModel_, hdx_ * dx_, D);
+    const int layers = static_cast<int>(std::ceil(kernel_.supportRadius() / dx_ - 1e-9));
+    const ShapeContext ctx{dx_, layers};
+    grid_ = buildGrid<D>(geometry.sub("domain"), bcs, kernel_.supportRadius());
+    buildSoilBlocks(geometry, ctx);
+    auto walls = buildWallSets<D>(geometry, bcs, ctx, grid_, {"soil"}, nextId_);
+    walls_ = std::move(walls.sets);
+    wallInteraction_ = std::move(walls.interaction);
+    wallBcNames_ = std::move(walls.bcNames);
+    const double volume = std::pow(dx_, D);
+    for (auto& w : walls_) {
+        w.addScalar("density", rho0_);
+        auto& m = w.scalar("mass");
+        std::fill(m.begin(), m.end(), rho0_ * volume);
+        w.addVector("mirrorVelocity");
+        addStressFields(w, false);
+    }
+    checkParticles();
+    checkOverlap<D>(grid_, soil_, walls_, dx_);
+    // Walls are fixed: sorted by cell once.
+    wallCells_.resize(walls_.size());
+    wallStressOverRho2_.resize(walls_.size());
+    for (std::size_t w = 0; w < walls_.size(); ++w) wallCells_[w].build(grid_, walls_[w]);
+}
+
+template <int D>
+void SoilSolver<D>::buildSoilBlocks(const Dictionary& geometry, const ShapeContext& ctx) {
+    for (const char* f : {"density", "densityRate", "pressure", "psi", kPlasticStrain})
+        soil_.addScalar(f);
+    soil_.addScalar(rateName(kPlasticStrain));
+    if (hasVolumeFraction_) soil_.addScalar(kVolumeFraction);
+    if (dilatancy_->evolves()) soil_.addScalar(rateName(kVolumeFraction));
+    soil_.addVector("acceleration");
+    addStressFields(soil_, true);
+    const YAML::Node geometryDefaults = Defaults::dictionary("geometry");
+    for (const auto& block : geometry.list("blocks", geometryDefaults["blockEntry"])) {
+        const auto phase = block.get<std::string>("phase");
+        if (phase != "soil")
+            block.fail("phase",
+                       fmt::format("unknown phase '{}'; phases of this case: soil", phase));
+        auto pts = Registry<Shape<D>>::instance().create(block, "shape")->generate(ctx);
+        const auto name = block.get<std::string>("name");
+        if (pts.empty())
+            block.fail("name", fmt::format("block '{}' holds no particles (is it smaller than "
+                                           "particleSpacing?)",
+                                           name));
+        checkInsideDomain(grid_, block, name, pts);
+        const std::size_t first = soil_.size();
+        soil_.append(pts, nextId_);
+        nextId_ += static_cast<Index>(pts.size());
+        initialStress(block, first, soil_.size());
+        blocks_.push_back({name, pts.size()});
+    }
+    if (soil_.size() == 0)
+        geometry.fail("blocks", "no soil particles: the list of blocks is empty");
+    const double volume = std::pow(dx_, D);
+    auto& rho = soil_.scalar("density");
+    auto& m = soil_.scalar("mass");
+    std::fill(rho.begin(), rho.end(), rho0_);
+    std::fill(m.begin(), m.end(), rho0_ * volume);
+    if (hasVolumeFraction_) {
+        auto& phi = soil_.scalar(kVolumeFraction);
+        std::fill(phi.begin(), phi.end(), phi0_);
+    }
+}
+
+template <int D>
+void SoilSolver<D>::initialStress(const Dictionary& block, std::size_t first, std::size_t last) {
+    using L = StressLayout<D>;
+    const auto values = block.get<std::vector<double>>("initialStress");
+    if (values.empty()) return;
+    if (static_cast<int>(values.size()) != L::count)
+        block.fail("initialStress",
+                   fmt::format("expected {} components [{}] in Pa ({}D), found {}", L::count,
+                               D == 2 ? "xx, yy, zz, xy" : "xx, yy, zz, xy, xz, yz", D,
+                               values.size()));
+    for (int k = 0; k < L::count; ++k) {
+        auto& f = soil_.scalar(L::names[k]);
+        std::fill(f.begin() + first, f.begin() + last, values[k]);
+    }
+}
+
+template <int D> std::vector<IntegratedSet<D>> SoilSolver<D>::integratedSets() {
+    IntegratedSet<D> s{&soil_, true};
+    for (int k = 0; k < StressLayout<D>::count; ++k) s.scalars.push_back(StressLayout<D>::names[k]);
+    s.scalars.push_back(kPlasticStrain);
+    if (dilatancy_->evolves()) s.scalars.push_back(kVolumeFraction);
+    return {s};
+}
+
+template <int D> void SoilSolver<D>::computeRates() {
+    soilCells_.build(grid_, soil_);
+    prepareParticleTerms();
+    for (std::size_t w = 0; w < walls_.size(); ++w) wallStress(w);
+    soilRates();
+    constitutiveRates();
+}
+
+template <int D> void SoilSolver<D>::prepareParticleTerms() {
+    const auto& rho = soil_.scalar("density");
+    const auto n = static_cast<std::ptrdiff_t>(soil_.size());
+    stressOverRho2_.resize(n);
+    artificialStressTerm_.assign(n, Mat::Zero());
+    const double eps = artificialStress_.epsilon;
+    const auto sigma = stressColumns<D>(std::as_const(soil_));
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const Mat s = inPlane<D>(loadTensor<D>(sigma, i));
+        const double inv = 1.0 / (rho[i] * rho[i]);
+        stressOverRho2_[i] = s * inv;
+        if (!artificialStress_.active()) continue;
+        // Gray, Monaghan & Swift (2001): -epsilon sigma'/rho^2 on each tensile principal stress.
+        Eigen::SelfAdjointEigenSolver<Mat> eig(s);
+        Vec<D> r = Vec<D>::Zero();
+        for (int d = 0; d < D; ++d)
+            if (eig.eigenvalues()[d] > 0) r[d] = -eps * eig.eigenvalues()[d] * inv;
+        artificialStressTerm_[i] =
+            eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
+    }
+}
+
+template <int D> void SoilSolver<D>::wallStress(std::size_t w) {
+    auto& set = walls_[w];
+    const auto& x = set.position();
+    const auto& v = set.vector("velocity");
+    auto& vMirror = set.vector("mirrorVelocity");
+    const auto& sx = soil_.position();
+    const auto& sv = soil_.vector("velocity");
+    const auto& srho = soil_.scalar("density");
+    const auto comp = stressColumns<D>(std::as_const(soil_));
+    const auto wcomp = stressColumns<D>(set);
+    auto& out = wallStressOverRho2_[w];
+    const bool noSlip = wallInteraction_[w].noSlip;
+    const double R2 = kernel_.radius2(), rhoW2 = rho0_ * rho0_;
+    const Vec<D> g = gravity_;
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+    out.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        double wsum = 0.0, weight = 0.0;
+        Tensor3 sigma = Tensor3::Zero();
+        Vec<D> vsum = Vec<D>::Zero(), towardsSoil = Vec<D>::Zero();
+        soilCells_.forCandidates(x[i], sx.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
+            if (r2 >= R2) return;
+            double wk, F;
+            kernel_.eval(r2, wk, F);
+            wsum += wk;
+            sigma += wk * loadTensor<D>(comp, j);
+            weight += wk * srho[j] * g.dot(dxv);
+            vsum += wk * sv[j];
+            towardsSoil -= wk * dxv;
+        });
+        Tensor3 t = Tensor3::Zero();
+        Vec<D> u = Vec<D>::Zero(), normal = Vec<D>::Zero();
+        if (wsum > 0) {
+            // Adami et al. (2012) in tensor form: the Shepard average of the soil stress plus the
+            // weight of the soil between it and the wall particle.
+            t = (sigma - weight * Tensor3::Identity()) / wsum;
+            u = vsum / wsum - v[i];
+            normal = towardsSoil.normalized();
+        }
+        Vec<D> mirrored = -u; // no-slip: the soil's velocity relative to the wall reversed
+        if (!noSlip) {
+            // Free slip: only the normal components reverse, so the wall adds no shear, and its
+            // stress carries the normal traction n.sigma.n alone.
+            mirrored = u - 2.0 * u.dot(normal) * normal;
+            Tensor3 nn = Tensor3::Zero();
+            nn.template topLeftCorner<D, D>() = normal * normal.transpose();
+            t = t.cwiseProduct(nn).sum() * Tensor3::Identity();
+        }
+        storeTensor<D>(wcomp, i, t);
+        out[i] = inPlane<D>(t) / rhoW2;
+        vMirror[i] = v[i] + mirrored;
+    }
+}
+
+template <int D> void SoilSolver<D>::soilRates() {
+    const auto& x = soil_.position();
+    const auto& v = soil_.vector("velocity");
+    const auto& rho = soil_.scalar("density");
+    const auto& m = soil_.scalar("mass");
+    auto& acc = soil_.vector("acceleration");
+    auto& drho = soil_.scalar("densityRate");
+    const double h = kernel_.h(), eta2 = 0.01 * h * h, R2 = kernel_.radius2();
+    const double alpha = av_.alpha, beta = av_.beta, c = soundSpeed_;
+    const bool av = av_.active(), avWalls = av && av_.walls;
+    const bool stressTerm = artificialStress_.active();
+    const int exponent = artificialStress_.exponent;
+    double w0 = 1.0, unusedF;
+    kernel_.eval(dx_ * dx_, w0, unusedF);
+    const Vec<D> g = gravity_;
+    const double damp = damping() ? dampingCoefficient_ : 0.0;
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+    velocityGradient_.resize(n);
+    maxMu_.resize(n);
+    // Monaghan's artificial viscosity with the soil's sound speed, as a pressure-like term.
+    auto viscous = [&](double vr, double r2, double rhoBar, double& mui) {
+        const double mu = h * vr / (r2 + eta2);
+        mui = std::max(mui, std::abs(mu));
+        return vr < 0 ? (-alpha * c * mu + beta * mu * mu) / rhoBar : 0.0;
+    };
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        Vec<D> ai = Vec<D>::Zero();
+        Mat gradV = Mat::Zero();
+        double di = 0.0, mui = 0.0;
+        const Vec<D> xi = x[i], vi = v[i];
+        const double rhoi = rho[i];
+        const Mat Si = stressOverRho2_[i], Ri = artificialStressTerm_[i];
+        soilCells_.forCandidates(xi, x.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
+            if (r2 >= R2 || static_cast<std::ptrdiff_t>(j) == i) return;
+            double wk, F;
+            kernel_.eval(r2, wk, F);
+            const Vec<D> vij = vi - v[j], gradW = F * dxv;
+            const double mj = m[j], rhoj = rho[j];
+            di += mj * vij.dot(gradW);
+            gradV -= (mj / rhoj) * vij * gradW.transpose();
+            Mat M = Si + stressOverRho2_[j]; // Eq. 22, first sum
+            if (av) M.diagonal().array() -= viscous(vij.dot(dxv), r2, 0.5 * (rhoi + rhoj), mui);
+            if (stressTerm) M += std::pow(wk / w0, exponent) * (Ri + artificialStressTerm_[j]);
+            ai += mj * (M * gradW);
+        });
+        for (std::size_t w = 0; w < walls_.size(); ++w) {
+            const auto& set = walls_[w];
+            const Vec<D>* wx = set.position().data();
+            const Vec<D>* wv = set.vector("velocity").data();
+            const Vec<D>* wvMirror = set.vector("mirrorVelocity").data();
+            const double* wm = set.scalar("mass").data();
+            const Mat* wS = wallStressOverRho2_[w].data();
+            wallCells_[w].forCandidates(xi, wx, [&](std::size_t j, const Vec<D>& dxv, double r2) {
+                if (r2 >= R2) return;
+                double wk, F;
+                kernel_.eval(r2, wk, F);
+                const Vec<D> gradW = F * dxv, vij = vi - wv[j];
+                di += wm[j] * vij.dot(gradW);
+                // The wall's mirrored velocity: the soil shears against a no-slip wall and is
+                // only compressed by a free-slip one.
+                gradV -= (wm[j] / rho0_) * Vec<D>(vi - wvMirror[j]) * gradW.transpose();
+                Mat M = Si + wS[j];
+                if (avWalls)
+                    M.diagonal().array() -= viscous(vij.dot(dxv), r2, 0.5 * (rhoi + rho0_), mui);
+                ai += wm[j] * (M * gradW);
+            });
+        }
+        acc[i] = ai + g - damp * vi;
+        drho[i] = di;
+        velocityGradient_[i] = gradV;
+        maxMu_[i] = mui;
+    }
+}
+
+template <int D> void SoilSolver<D>::constitutiveRates() {
+    const auto sigma = stressColumns<D>(std::as_const(soil_));
+    const auto rate = stressColumns<D>(soil_, true);
+    auto& plasticRate = soil_.scalar(rateName(kPlasticStrain));
+    const bool evolves = dilatancy_->evolves();
+    const double* phi = hasVolumeFraction_ ? soil_.scalar(kVolumeFraction).data() : nullptr;
+    double* phiRate = evolves ? soil_.scalar(rateName(kVolumeFraction)).data() : nullptr;
+    const double dt = lastDt_;
+    const auto n = static_cast<std::ptrdiff_t>(soil_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const DeformationRate d = deformation<D>(velocityGradient_[i]);
+        const double psi = evolves ? dilatancy_->angle(phi[i]) : 0.0;
+        const StressRate r = law_->rate(loadTensor<D>(sigma, i), d, psi, dt);
+        storeTensor<D>(rate, i, r.rate);
+        plasticRate[i] = r.plasticStrain;
+        if (evolves) phiRate[i] = dilatancy_->volumeFractionRate(phi[i], shearRate(d.strain));
+    }
+}
+
+template <int D> double SoilSolver<D>::stableTimeStep() const {
+    const auto& acc = soil_.vector("acceleration");
+    const double h = kernel_.h();
+    double amax2 = 0.0, mumax = 0.0;
+    const auto n = static_cast<std::ptrdiff_t>(acc.size());
+#pragma omp parallel for schedule(static) reduction(max : amax2, mumax)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        amax2 = std::max(amax2, acc[i].squaredNorm());
+        mumax = std::max(mumax, maxMu_[i]);
+    }
+    // The acoustic (CFL) limit with the soil's sound speed sqrt(E / rho0) (seed paper Eq. 31,
+    // Bui et al. 2008) and the force limit.
+    const double dt =
+        std::min(h / (soundSpeed_ + mumax), std::sqrt(h / std::sqrt(std::max(amax2, 1e-300))));
+    return cfl_ * dt;
+}
+
+template <int D> double SoilSolver<D>::estimatedTimeStep() const {
+    const double h = kernel_.h();
+    double dt = h / soundSpeed_;
+    if (gravity_.norm() > 0) dt = std::min(dt, std::sqrt(h / gravity_.norm()));
+    return cfl_ * dt;
+}
+
+template <int D> bool SoilSolver<D>::damping() const {
+    return dampingCoefficient_ > 0 && (dampingEndTime_ == 0 || time_ < dampingEndTime_);
+}
+
+template <int D> void SoilSolver<D>::stateChanged() {
+    for (auto& xi : soil_.position()) grid_.wrap(xi);
+    checkParticles();
+    const auto comp = stressColumns<D>(soil_);
+    auto& plastic = soil_.scalar(kPlasticStrain);
+    auto& pressure = soil_.scalar("pressure");
+    auto& psiField = soil_.scalar("psi");
+    const bool evolves = dilatancy_->evolves();
+    const double* phi = hasVolumeFraction_ ? soil_.scalar(kVolumeFraction).data() : nullptr;
+    const auto n = static_cast<std::ptrdiff_t>(soil_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const double psi = evolves ? dilatancy_->angle(phi[i]) : 0.0;
+        Tensor3 s = loadTensor<D>(comp, i);
+        plastic[i] += law_->returnToYieldSurface(s, psi);
+        storeTensor<D>(comp, i, s);
+        pressure[i] = -s.trace() / 3.0;
+        psiField[i] = psi;
+    }
+}
+
+template <int D> void SoilSolver<D>::checkParticles() const {
+    for (const auto* set : {&soil_}) {
+        const auto& x = set->position();
+        const auto& v = set->vector("velocity");
+        const auto& rho = set->scalar("density");
+        const auto n = static_cast<std::ptrdiff_t>(x.size());
+        std::ptrdiff_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            bool ok = std::isfinite(rho[i]) && rho[i] > 0 && v[i].allFinite() && x[i].allFinite();
+            for (int d = 0; d < D; ++d)
+                ok = ok &&
+                     (grid_.periodic(d) || (x[i][d] >= grid_.lo()[d] && x[i][d] <= grid_.hi()[d]));
+            if (!ok) bad = std::min(bad, i);
+        }
+        if (bad == n) continue;
+        const bool finite = std::isfinite(rho[bad]) && x[bad].allFinite() && v[bad].allFinite();
+        runError("particle id {} of phase '{}' at ({:.6g}) with density {:.6g} {}", set->id()[bad],
+                 set->name(), fmt::join(x[bad].data(), x[bad].data() + D, ", "), rho[bad],
+                 finite ? "left the domain (constant/geometry: domain)"
+                        : "is not finite: the run is unstable (reduce cfl in system/sphSchemes or "
+                          "check the case)");
+    }
+}
+
+template <int D> double SoilSolver<D>::advance(double dtMax) {
+    const bool fixed = requestedTimeStep_ > 0 && requestedTimeStep_ < dtMax;
+    const double dt = integrator_->advance(*this, fixed ? requestedTimeStep_ : dtMax);
+    if (fixed && dt < requestedTimeStep_ * (1.0 - 1e-12)) reportReducedStep(dt, requestedTimeStep_);
+    lastDt_ = dt;
+    time_ += dt;
+    return dt;
+}
+
+template <int D> void SoilSolver<D>::reportReducedStep(double dt, double requested) {
+    // A fixed step above the stability limit is never run as asked: it would blow up.
+    if (reducedSteps_++ == 0)
+        info("Warning: system/sphSchemes: soil.timeStep {:.4g} s exceeds the stable time step "
+             "{:.4g} s of this scene (cfl {} x h / (sound speed sqrt(E/rho0) = {:.4g} m/s), and "
+             "the force limit): steps are reduced to the stable one",
+             requested, dt, cfl_, soundSpeed_);
+}
+
+template <int D> void SoilSolver<D>::write(PvdCollection& pvd, double time, int index) const {
+    namespace fs = std::filesystem;
+    std::vector<std::pair<std::string, std::string>> files;
+    const TensorOutput stressOut{
+        "stress", D == 2 ? std::array<std::string, 9>{"stress_xx", "stress_xy", "", "stress_xy",
+                                                      "stress_yy", "", "", "", "stress_zz"}
+                         : std::array<std::string, 9>{"stress_xx", "stress_xy", "stress_xz",
+                                                      "stress_xy", "stress_yy", "stress_yz",
+                                                      "stress_xz", "stress_yz", "stress_zz"}};
+    auto one = [&](const ParticleSet<D>& set, std::vector<std::string> scalars) {
+        fs::create_directories(fs::path(pvd.dir()) / set.name());
+        std::string rel = fmt::format("{}/{}_{:06d}.vtp", set.name(), set.name(), index);
+        writeVtp<D>((fs::path(pvd.dir()) / rel).string(), set, scalars, {"velocity"}, {stressOut});
+        files.emplace_back(set.name(), rel);
+    };
+    std::vector<std::string> scalars = {"pressure", "density", "mass", kPlasticStrain, "psi"};
+    if (hasVolumeFraction_) scalars.push_back(kVolumeFraction);
+    one(soil_, scalars);
+    for (const auto& w : walls_) one(w, {"mass"});
+    pvd.add(time, files);
+}
+
+template <int D> std::size_t SoilSolver<D>::particleCount() const {
+    std::size_t n = soil_.size();
+    for (const auto& w : walls_) n += w.size();
+    return n;
+}
+
+template <int D> std::vector<BlockCount> SoilSolver<D>::blocks() const {
+    std::vector<BlockCount> out{{soil_.name(), "phase soil", soil_.size()}};
+    for (const auto& b : blocks_) out.push_back({"  " + b.name, "geometry block", b.particles});
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        out.push_back({walls_[w].name(),
+                       "wall (" + wallBcNames_[w] +
+                           (wallInteraction_[w].noSlip ? ", no-slip" : ", free-slip") + ")",
+                       walls_[w].size()});
+    return out;
+}
+
+template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
+    std::vector<std::string> out;
+    out.push_back(fmt::format("Scene: {}D, phases: soil (dry), wall sets: {}", D, walls_.size()));
+    out.push_back(
+        fmt::format("  soil: law {}; rho0 {} kg/m^3, sound speed sqrt(E/rho0) = {:.4g} m/s",
+                    law_->describe(), rho0_, soundSpeed_));
+    out.push_back(fmt::format("  dilatancy closure {}{}", dilatancyName_,
+                              hasVolumeFraction_ ? fmt::format(", phi0 {}", phi0_) : ""));
+    out.push_back(
+        fmt::format("  kernel {} with h = {} dx = {:.6g} m (dx = {:.6g} m), support {:.6g} m",
+                    kernelName_, hdx_, kernel_.h(), dx_, kernel_.supportRadius()));
+    out.push_back(fmt::format("  time integration {}, cfl {}", integratorName_, cfl_));
+    std::vector<std::string> terms = {"continuity", "stress divergence", "Jaumann stress rate"};
+    if (law_->yieldFunction(Tensor3::Zero(), 0.0) > -std::numeric_limits<double>::infinity())
+        terms.push_back("plastic return (tension cracking, stress scaling)");
+    if (dilatancy_->evolves()) terms.push_back("dilatancy (volume fraction)");
+    if (av_.active())
+        terms.push_back(fmt::format("artificial viscosity {} (alpha {}, beta {}{})", avName_,
+                                    av_.alpha, av_.beta, av_.walls ? ", walls" : ""));
+    if (artificialStress_.active())
+        terms.push_back(fmt::format("artificial stress {} (epsilon {}, n {})", stressName_,
+                                    artificialStress_.epsilon, artificialStress_.exponent));
+    if (dampingCoefficient_ > 0)
+        terms.push_back(fmt::format(
+            "damping {} 1/s{}", dampingCoefficient_,
+            dampingEndTime_ > 0 ? fmt::format(" until t = {} s", dampingEndTime_) : ""));
+    if (gravity_.norm() > 0) terms.push_back("gravity");
+    out.push_back(fmt::format("  active terms: {}", fmt::join(terms, ", ")));
+    return out;
+}
+
+template class SoilSolver<2>;
+template class SoilSolver<3>;
+
+} // namespace tfsph
