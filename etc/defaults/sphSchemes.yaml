@@ -8,4 +8,5 @@ densityDiffusion: {type: Fourtakas}    # of the water phase: Fourtakas | Molteni
 soil:                                  # schemes of the soil phase
   artificialViscosity: {type: none}    # Monaghan | none (alpha, beta with the soil sound speed)
   artificialStress: {type: none}       # MonaghanGray | none, against the tensile instability
+  stressDiffusion: {type: none}        # MolteniColagrossi | none: delta-SPH diffusion of the stress
   timeStep: 0                          # [s] fixed time step; 0 = adaptive (a step above the stable one is reduced, with a warning)

@@ -87,6 +87,14 @@ template <int D> void SoilSolver<D>::readSchemes(const Dictionary& schemes) {
     artificialStress_ = Registry<ArtificialStress>::instance().create(stressDict)->coefficients();
     stressName_ = stressDict.get<std::string>("type");
     requestedTimeStep_ = soil.get<double>("timeStep", allowed::nonNegative());
+    Dictionary diffusionDict = soil.sub("stressDiffusion");
+    stressDiffusion_ = Registry<DensityDiffusion>::instance().create(diffusionDict)->coefficients();
+    stressDiffusionName_ = diffusionDict.get<std::string>("type");
+    if (stressDiffusion_.hydrostaticCorrection)
+        diffusionDict.fail("type", fmt::format("'{}' corrects a hydrostatic density field and does "
+                                               "not apply to stress; allowed: MolteniColagrossi, "
+                                               "none",
+                                               stressDiffusionName_));
 }
 
 template <int D> void SoilSolver<D>::addStressFields(ParticleSet<D>& set, bool rates) {
@@ -286,6 +294,10 @@ template <int D> void SoilSolver<D>::soilRates() {
     const double alpha = av_.alpha, beta = av_.beta, c = soundSpeed_;
     const bool av = av_.active(), avWalls = av && av_.walls;
     const bool stressTerm = artificialStress_.active();
+    const bool diffuse = stressDiffusion_.active();
+    const double diffusion = 2.0 * stressDiffusion_.delta * h * soundSpeed_;
+    const auto sigma = stressColumns<D>(std::as_const(soil_));
+    stressDiffusionRate_.assign(diffuse ? x.size() : 0, Tensor3::Zero());
     const int exponent = artificialStress_.exponent;
     double w0 = 1.0, unusedF;
     kernel_.eval(dx_ * dx_, w0, unusedF);
@@ -308,6 +320,8 @@ template <int D> void SoilSolver<D>::soilRates() {
         const Vec<D> xi = x[i], vi = v[i];
         const double rhoi = rho[i];
         const Mat Si = stressOverRho2_[i], Ri = artificialStressTerm_[i];
+        const Tensor3 sigmai = diffuse ? loadTensor<D>(sigma, i) : Tensor3::Zero();
+        Tensor3 dsigma = Tensor3::Zero();
         soilCells_.forCandidates(xi, x.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
             if (r2 >= R2 || static_cast<std::ptrdiff_t>(j) == i) return;
             double wk, F;
@@ -320,6 +334,9 @@ template <int D> void SoilSolver<D>::soilRates() {
             if (av) M.diagonal().array() -= viscous(vij.dot(dxv), r2, 0.5 * (rhoi + rhoj), mui);
             if (stressTerm) M += std::pow(wk / w0, exponent) * (Ri + artificialStressTerm_[j]);
             ai += mj * (M * gradW);
+            // delta-SPH diffusion of the stress (Molteni & Colagrossi 2009 form): damps the
+            // particle-scale stress noise that otherwise weakens the soil locally.
+            if (diffuse) dsigma -= (diffusion * F * mj / rhoj) * (loadTensor<D>(sigma, j) - sigmai);
         });
         for (std::size_t w = 0; w < walls_.size(); ++w) {
             const auto& set = walls_[w];
@@ -347,6 +364,7 @@ template <int D> void SoilSolver<D>::soilRates() {
         drho[i] = di;
         velocityGradient_[i] = gradV;
         maxMu_[i] = mui;
+        if (diffuse) stressDiffusionRate_[i] = dsigma;
     }
 }
 
@@ -358,13 +376,14 @@ template <int D> void SoilSolver<D>::constitutiveRates() {
     const double* phi = hasVolumeFraction_ ? soil_.scalar(kVolumeFraction).data() : nullptr;
     double* phiRate = evolves ? soil_.scalar(rateName(kVolumeFraction)).data() : nullptr;
     const double dt = lastDt_;
+    const bool diffuse = stressDiffusion_.active();
     const auto n = static_cast<std::ptrdiff_t>(soil_.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const DeformationRate d = deformation<D>(velocityGradient_[i]);
         const double psi = evolves ? dilatancy_->angle(phi[i]) : 0.0;
         const StressRate r = law_->rate(loadTensor<D>(sigma, i), d, psi, dt);
-        storeTensor<D>(rate, i, r.rate);
+        storeTensor<D>(rate, i, diffuse ? Tensor3(r.rate + stressDiffusionRate_[i]) : r.rate);
         plasticRate[i] = r.plasticStrain;
         if (evolves) phiRate[i] = dilatancy_->volumeFractionRate(phi[i], shearRate(d.strain));
     }
@@ -520,6 +539,9 @@ template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
     if (av_.active())
         terms.push_back(fmt::format("artificial viscosity {} (alpha {}, beta {}{})", avName_,
                                     av_.alpha, av_.beta, av_.walls ? ", walls" : ""));
+    if (stressDiffusion_.active())
+        terms.push_back(fmt::format("stress diffusion {} (delta {})", stressDiffusionName_,
+                                    stressDiffusion_.delta));
     if (artificialStress_.active())
         terms.push_back(fmt::format("artificial stress {} (epsilon {}, n {})", stressName_,
                                     artificialStress_.epsilon, artificialStress_.exponent));

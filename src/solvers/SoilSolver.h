@@ -9,6 +9,7 @@
 #include "boundaries/BoundaryCondition.h"
 #include "core/CellList.h"
 #include "io/shapes/Shape.h"
+#include "models/densityDiffusion/DensityDiffusion.h"
 #include "models/dilatancy/Dilatancy.h"
 #include "models/integrators/Integrator.h"
 #include "models/kernels/KernelTable.h"
@@ -109,12 +110,14 @@ private:
     void reportReducedStep(double dt, double dtMax);
 
     std::unique_ptr<Kernel> kernelModel_;
-    std::string kernelName_, integratorName_, lawName_, dilatancyName_, avName_, stressName_;
+    std::string kernelName_, integratorName_, lawName_, dilatancyName_, avName_, stressName_,
+        stressDiffusionName_;
     KernelTable kernel_;
     std::unique_ptr<SoilLaw> law_;
     std::unique_ptr<Dilatancy> dilatancy_;
     ArtificialViscosityCoefficients av_;
     ArtificialStressCoefficients artificialStress_;
+    DensityDiffusionCoefficients stressDiffusion_;
     std::unique_ptr<Integrator<D>> integrator_;
     double rho0_ = 0.0, soundSpeed_ = 0.0, phi0_ = 0.0;
     bool hasVolumeFraction_ = false;
@@ -137,6 +140,7 @@ private:
 
     // Per-particle terms of the current rate evaluation, computed once and read by every pair.
     std::vector<Mat> stressOverRho2_, artificialStressTerm_, velocityGradient_;
+    std::vector<Tensor3> stressDiffusionRate_;
     std::vector<std::vector<Mat>> wallStressOverRho2_;
     std::vector<double> maxMu_;
 };
