@@ -21,7 +21,7 @@ timeIntegration:
 soilLaw:
   linearElastic: {}          # E [Pa], nu [-] required
   DruckerPragerAssociated: {cohesion: 0, fit: auto}     # + E, nu, frictionAngle [deg] required
-  DruckerPragerNonAssociated: {cohesion: 0, fit: auto, dilatancyAngle: 0}  # cohesion [Pa], dilatancyAngle [deg]
+  DruckerPragerNonAssociated: {cohesion: 0, fit: auto, dilatancyAngle: 0, potentialFromClosure: true}  # cohesion [Pa], dilatancyAngle [deg]
 dilatancy:
   none: {}
   PailhaPouliquen: {K3: 4.09}  # K3 [-] (Pailha & Pouliquen 2009); phiEq [-] required

@@ -1,7 +1,8 @@
 #pragma once
 // Drucker-Prager with the non-associated flow rule (seed paper Eqs. 16-17): the plastic
-// potential g = sqrt(J2) + 3 sin(psi) I1 dilates only through the dilatancy angle, the law's
-// own dilatancyAngle plus the closure's psi (Eq. 8); with both zero, plastic flow is isochoric.
+// potential g = sqrt(J2) + 3 sin(psi) I1 dilates only through the dilatancy angle: the law's own
+// dilatancyAngle plus, where potentialFromClosure is set (the seed paper's choice), the closure's
+// psi of Eq. 8; with both zero, plastic flow is isochoric.
 
 #include "models/soil/DruckerPrager.h"
 
@@ -9,7 +10,7 @@ namespace tfsph {
 
 class DruckerPragerNonAssociated final : public DruckerPrager {
 public:
-    /// Reads dilatancyAngle [deg] besides the Drucker-Prager keys.
+    /// Reads dilatancyAngle [deg] and potentialFromClosure besides the Drucker-Prager keys.
     explicit DruckerPragerNonAssociated(const Dictionary& dict);
 
 protected:
@@ -18,6 +19,7 @@ protected:
 
 private:
     double dilatancy_;
+    bool fromClosure_;
 };
 
 } // namespace tfsph

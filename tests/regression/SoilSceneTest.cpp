@@ -1,0 +1,125 @@
+// Soil scenes at coarse resolution (the granular collapse tutorial at dx = 0.01 m, to t = 0.4 s):
+// - the dilatancy closure acts in the solver: acting through the apparent friction angle
+//   theta + psi alone (potentialFromClosure false), a loose packing (phi0 0.55 < phiEq 0.58)
+//   runs out farther than a dense one (phi0 0.60); sheared particles move towards phiEq, the
+//   loose ones compacting and the dense ones dilating. With the closure's psi also in the plastic
+//   potential (the seed paper's non-associated rule) the dense packing dilates plastically and
+//   spreads: it runs out farther than with psi in the friction angle alone;
+// - the wall slip condition matters: the same collapse on a smooth (free-slip) floor runs out
+//   farther than on a rough (no-slip) one;
+// - the soil output: every array of the soil block reads back with VTK (stress tensor with nine
+//   components and the plane-strain zz part, mean stress = -trace/3, plastic strain, phi, psi).
+
+#include "io/Case.h"
+#include "io/VtkInput.h"
+#include "io/VtkOutput.h"
+#include "solvers/SoilSolver.h"
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+
+#include <cmath>
+
+using namespace tfsph;
+
+namespace {
+
+std::string collapse(const std::string& name) {
+    auto dir = test::copyTutorial("granularCollapse2D", name);
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.01");
+    return dir;
+}
+
+void withDilatancy(const std::string& dir, double phi0, bool inPotential) {
+    test::setKey(dir, "constant/phaseProperties", "soil.phi0", fmt::format("{}", phi0));
+    test::setKey(dir, "constant/phaseProperties", "soil.dilatancy",
+                 "{type: PailhaPouliquen, phiEq: 0.58}");
+    test::setKey(dir, "constant/phaseProperties", "soil.law.potentialFromClosure",
+                 inPotential ? "true" : "false");
+}
+
+struct Outcome {
+    double toe, phiMin, phiMax, psiMin, psiMax;
+};
+
+Outcome run(const std::string& dir, double until) {
+    Case c(dir);
+    SoilSolver<2> s(c);
+    double t = 0;
+    while (t < until) t += s.advance(until - t);
+    Outcome o{0, 1, 0, 1, -1};
+    const auto& soil = s.soil();
+    for (std::size_t i = 0; i < soil.size(); ++i) {
+        o.toe = std::max(o.toe, soil.position()[i][0]);
+        if (soil.scalars().count("phi")) {
+            o.phiMin = std::min(o.phiMin, soil.scalar("phi")[i]);
+            o.phiMax = std::max(o.phiMax, soil.scalar("phi")[i]);
+        }
+        o.psiMin = std::min(o.psiMin, soil.scalar("psi")[i]);
+        o.psiMax = std::max(o.psiMax, soil.scalar("psi")[i]);
+    }
+    return o;
+}
+
+TEST(SoilScene, LooseSoilRunsOutFartherThanDense) {
+    auto loose = collapse("dilatancyLoose"), dense = collapse("dilatancyDense");
+    auto denseFlow = collapse("dilatancyDenseInPotential");
+    withDilatancy(loose, 0.55, false);
+    withDilatancy(dense, 0.60, false);
+    withDilatancy(denseFlow, 0.60, true);
+    const auto l = run(loose, 0.4), d = run(dense, 0.4), f = run(denseFlow, 0.4);
+    std::printf("toe: dense with psi in the potential %.4f m\n", f.toe);
+    EXPECT_GT(f.toe, d.toe + 0.01);
+    std::printf("toe: loose %.4f m, dense %.4f m; phi loose [%.4f, %.4f], dense [%.4f, %.4f]\n",
+                l.toe, d.toe, l.phiMin, l.phiMax, d.phiMin, d.phiMax);
+    // the friction effect is small: sheared dense and loose packings both approach phiEq (and
+    // psi 0) within a shear strain of about 1 / (K3 phiEq) = 0.4
+    EXPECT_GT(l.toe, d.toe);
+    // compaction of the loose packing and dilation of the dense one, towards phiEq, never past it
+    EXPECT_GT(l.phiMax, 0.555);
+    EXPECT_LE(l.phiMax, 0.58);
+    EXPECT_LT(d.phiMin, 0.595);
+    EXPECT_GE(d.phiMin, 0.58);
+    EXPECT_LT(l.psiMin, 0.0);
+    EXPECT_GT(d.psiMax, 0.0);
+}
+
+TEST(SoilScene, SmoothFloorRunsOutFartherThanRough) {
+    auto rough = collapse("floorRough"), smooth = collapse("floorSmooth");
+    test::setKey(smooth, "constant/boundaryConditions", "tank.noSlip", "false");
+    const auto r = run(rough, 0.4), s = run(smooth, 0.4);
+    std::printf("toe: rough %.4f m, smooth %.4f m\n", r.toe, s.toe);
+    EXPECT_GT(s.toe, r.toe + 0.01);
+}
+
+TEST(SoilScene, OutputArraysReadBack) {
+    auto dir = collapse("soilOutput");
+    test::setKey(dir, "constant/phaseProperties", "soil.phi0", "0.6");
+    Case c(dir);
+    SoilSolver<2> s(c);
+    for (int k = 0; k < 200; ++k) s.advance(1.0);
+    PvdCollection pvd(dir + "/VTK", "soilOutput");
+    s.write(pvd, 0.1, 0);
+    VtpData d = readVtp(dir + "/VTK/soil/soil_000000.vtp");
+    const auto& soil = s.soil();
+    ASSERT_EQ(d.points.size(), soil.size());
+    for (const char* a :
+         {"stress", "pressure", "density", "mass", "plasticStrain", "psi", "phi", "velocity", "id"})
+        ASSERT_TRUE(d.arrays.count(a)) << a;
+    ASSERT_EQ(d.arrays.at("stress").first, 9);
+    const auto& sigma = d.arrays.at("stress").second;
+    const auto& p = d.arrays.at("pressure").second;
+    for (std::size_t i = 0; i < soil.size(); ++i) {
+        const Tensor3 t = SoilSolver<2>::stress(soil, i);
+        for (int r = 0; r < 3; ++r)
+            for (int col = 0; col < 3; ++col) EXPECT_EQ(sigma[9 * i + 3 * r + col], t(r, col));
+        EXPECT_DOUBLE_EQ(p[i], -t.trace() / 3.0);
+        EXPECT_EQ(d.arrays.at("phi").second[i], 0.6);
+    }
+    EXPECT_LT(*std::min_element(sigma.begin(), sigma.end()), -100.0) << "no stress built up";
+    VtpData w = readVtp(dir + "/VTK/tank/tank_000000.vtp");
+    EXPECT_EQ(w.arrays.at("stress").first, 9);
+}
+
+} // namespace
