@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace tfsph::test {
@@ -62,6 +63,27 @@ inline void setKey(const std::string& caseDir, const std::string& file, const st
     }
     std::ofstream out(path);
     out << root << "\n";
+}
+
+/// The whole content of a file ("" when it cannot be read).
+inline std::string readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// A 2D column of 200 water particles that falls (g = 1000 m/s^2) through the bottom and the
+/// left face of its domain within some 10 steps: particles leave at most later steps.
+inline std::string fallingColumn(const std::string& name, const std::string& escaped) {
+    std::string dir = copyTutorial("damBreak2D", name);
+    std::ofstream(dir + "/constant/geometry")
+        << "dimension: 2\nparticleSpacing: 0.0057\n"
+           "domain: {min: [-0.01, -0.002], max: [0.2958, 0.25]}\n"
+           "blocks:\n  - {name: column, phase: water, shape: box, min: [0, 0], max: [0.05715, "
+           "0.1143]}\n";
+    std::ofstream(dir + "/constant/boundaryConditions") << "periodic: []\n";
+    setKey(dir, "constant/phaseProperties", "gravity", "[0, -1000]");
+    setKey(dir, "system/controlDict", "diagnosis", "{escapedParticles: " + escaped + "}");
+    return dir;
 }
 
 /// Writes `text` to caseDir/file, creating directories.

@@ -5,3 +5,13 @@ maxSteps: 0                # stop after this many time steps; 0 = no limit
 progressInterval: 10       # [s] wall time between progress lines when output is not a terminal
 # endTime       [s]  required: simulated time at which the run stops
 # writeInterval [s]  required: simulated time between VTK writes
+restart: none              # none | latest (the newest file in checkpoint/) | a checkpoint file
+checkpoint:
+  interval: 0              # [s] simulated time between checkpoints; 0 = none on sim time
+  wallInterval: 0          # [s] wall-clock time between checkpoints; 0 = none on wall time
+  keep: 2                  # newest checkpoints kept in checkpoint/ (older ones are deleted)
+diagnosis:
+  minDensityRatio: 0.5     # stop when a particle's density < minDensityRatio * rho0
+  minTimeStepRatio: 1e-3   # stop when the stable time step < ratio * the initial estimate
+  escapedParticles: stop   # stop | remove: particles that leave the domain
+  lastGoodStateEvery: 1    # [steps] keep the state this often to write it on a blow-up; 0 = never

@@ -19,6 +19,17 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// A run stopped on request (SIGINT/SIGTERM) after writing a checkpoint; exits 128 + signal.
+class Interrupted : public std::runtime_error {
+public:
+    Interrupted(const std::string& message, int signal)
+        : std::runtime_error(message), signal_(signal) {}
+    int signal() const { return signal_; }
+
+private:
+    int signal_;
+};
+
 template <class... Args>
 [[noreturn]] void inputError(fmt::format_string<Args...> f, Args&&... args) {
     throw InputError(fmt::format(f, std::forward<Args>(args)...));

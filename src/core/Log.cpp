@@ -17,9 +17,9 @@ Log::~Log() {
     if (file_) std::fclose(file_);
 }
 
-void Log::open(const std::string& path) {
+void Log::open(const std::string& path, bool append) {
     if (file_) std::fclose(file_);
-    file_ = std::fopen(path.c_str(), "w");
+    file_ = std::fopen(path.c_str(), append ? "a" : "w");
     if (!file_) runError("cannot write the log file {}", path);
 }
 

@@ -11,8 +11,9 @@ namespace tfsph {
 class Log {
 public:
     static Log& instance();
-    /// Opens `path` (truncating it); until then messages go to the terminal only.
-    void open(const std::string& path);
+    /// Opens `path` (truncating it, or appending to it for a resumed run); until then messages
+    /// go to the terminal only.
+    void open(const std::string& path, bool append = false);
     void setQuiet(bool quiet) { quiet_ = quiet; }
     void write(const std::string& line);
     /// To the log file only (messages already shown on the terminal by other means).

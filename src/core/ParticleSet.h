@@ -61,6 +61,14 @@ public:
         std::copy(positions.begin(), positions.end(), vectors_["position"].begin() + n0);
     }
 
+    /// Sets the particle count to `n` (a checkpoint being loaded): every field and the ids are
+    /// resized together, new entries zero, so that the caller can fill them.
+    void resize(std::size_t n) {
+        id_.resize(n, 0);
+        for (auto& kv : scalars_) kv.second.resize(n, 0.0);
+        for (auto& kv : vectors_) kv.second.resize(n, Vec<D>::Zero());
+    }
+
     /// Removes the particles whose flag is true (outlets, escaped particles), keeping order.
     void remove(const std::vector<char>& flagged) {
         std::vector<std::size_t> keep;

@@ -76,6 +76,11 @@ int runApplication(int argc, char** argv, const std::string& name, const std::st
         Log::instance().endProgress();
         fmt::print(stderr, "{}: input error:\n{}\n", name, e.what());
         return 1;
+    } catch (const Interrupted& e) {
+        Log::instance().endProgress();
+        Log::instance().writeFileOnly(fmt::format("{}: {}", name, e.what()));
+        fmt::print(stderr, "{}: {}\n", name, e.what());
+        return 128 + e.signal();
     } catch (const RunError& e) {
         Log::instance().endProgress();
         Log::instance().writeFileOnly(fmt::format("{}: run error: {}", name, e.what()));

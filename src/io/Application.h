@@ -20,7 +20,8 @@ struct AppOptions {
 };
 
 /// Parses the command line (single-dash long options are accepted), handles -listModels,
-/// and runs `body`; InputError exits 1, RunError 2, anything else 3.
+/// and runs `body`; InputError exits 1, RunError 2, anything else 3, and a run stopped by a
+/// signal after writing its checkpoint (Interrupted) 128 + the signal (130 SIGINT, 143 SIGTERM).
 int runApplication(int argc, char** argv, const std::string& name, const std::string& help,
                    const std::function<void(CLI::App&)>& addOptions,
                    const std::function<void(const AppOptions&)>& body);

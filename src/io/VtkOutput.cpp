@@ -1,5 +1,6 @@
 #include "io/VtkOutput.h"
 
+#include "core/Checkpoint.h"
 #include "core/Error.h"
 
 #include <vtkCellArray.h>
@@ -122,6 +123,32 @@ void PvdCollection::add(double time,
     int part = 0;
     for (const auto& b : blocks) entries_.push_back({time, part++, b.first, b.second});
     write();
+}
+
+void PvdCollection::saveState(CheckpointWriter& out) const {
+    std::vector<double> times, parts;
+    std::vector<std::string> names, files;
+    for (const auto& e : entries_) {
+        times.push_back(e.time);
+        parts.push_back(e.part);
+        names.push_back(e.name);
+        files.push_back(e.file);
+    }
+    out.doubles("pvd.time", times);
+    out.doubles("pvd.part", parts);
+    out.strings("pvd.name", names);
+    out.strings("pvd.file", files);
+}
+
+void PvdCollection::loadState(CheckpointReader& in) {
+    const auto times = in.doubles("pvd.time"), parts = in.doubles("pvd.part");
+    const auto names = in.strings("pvd.name"), files = in.strings("pvd.file");
+    if (parts.size() != times.size() || names.size() != times.size() ||
+        files.size() != times.size())
+        inputError("{}: the checkpoint's list of VTK files is inconsistent", in.origin());
+    entries_.clear();
+    for (std::size_t k = 0; k < times.size(); ++k)
+        entries_.push_back({times[k], static_cast<int>(parts[k]), names[k], files[k]});
 }
 
 void PvdCollection::write() const {

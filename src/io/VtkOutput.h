@@ -10,6 +10,9 @@
 
 namespace tfsph {
 
+class CheckpointReader;
+class CheckpointWriter;
+
 /// Writes `set` (positions, every scalar and vector field listed, and "id") to `path`.
 template <int D>
 void writeVtp(const std::string& path, const ParticleSet<D>& set,
@@ -26,6 +29,9 @@ public:
     void add(double time, const std::vector<std::pair<std::string, std::string>>& blocks);
     const std::string& dir() const { return dir_; }
     std::string pvdPath() const;
+    /// The entries so far, for a checkpoint: a resumed run lists the same files.
+    void saveState(CheckpointWriter& out) const;
+    void loadState(CheckpointReader& in);
 
 private:
     struct Entry {

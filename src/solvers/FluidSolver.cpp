@@ -1,5 +1,6 @@
 #include "solvers/FluidSolver.h"
 
+#include "core/Checkpoint.h"
 #include "core/Defaults.h"
 #include "core/Log.h"
 #include "core/Registry.h"
@@ -13,7 +14,7 @@
 
 namespace tfsph {
 
-template <int D> FluidSolver<D>::FluidSolver(const Case& c) {
+template <int D> FluidSolver<D>::FluidSolver(const Case& c) : checks_(c.controlDict()) {
     readPhase(c.phaseProperties());
     readSchemes(c.sphSchemes());
     buildParticles(c.geometry(), c.boundaryConditions());
@@ -391,6 +392,7 @@ template <int D> double FluidSolver<D>::estimatedTimeStep() const {
 template <int D> void FluidSolver<D>::stateChanged() {
     auto& x = fluid_.position();
     for (auto& xi : x) grid_.wrap(xi);
+    if (checks_.removeEscaped) removeEscaped(fluid_, "phase", grid_);
     checkParticles();
     for (std::size_t w = 0; w < walls_.size(); ++w)
         if (wallInteraction_[w].clampDensity)
@@ -405,33 +407,9 @@ template <int D> void FluidSolver<D>::stateChanged() {
 }
 
 template <int D> void FluidSolver<D>::checkParticles() const {
-    checkSet(fluid_, "phase");
-    for (const auto& w : walls_) checkSet(w, "wall set");
-}
-
-template <int D> void FluidSolver<D>::checkSet(const ParticleSet<D>& set, const char* kind) const {
-    const auto& x = set.position();
-    const auto& v = set.vector("velocity");
-    const auto& rho = set.scalar("density");
-    const auto n = static_cast<std::ptrdiff_t>(x.size());
-    std::ptrdiff_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        bool ok = std::isfinite(rho[i]) && rho[i] > 0 && v[i].allFinite();
-        for (int d = 0; d < D; ++d)
-            ok = ok && std::isfinite(x[i][d]) &&
-                 (grid_.periodic(d) || (x[i][d] >= grid_.lo()[d] && x[i][d] <= grid_.hi()[d]));
-        if (!ok) bad = std::min(bad, i);
-    }
-    if (bad == n) return;
-    const auto& xi = x[bad];
-    const bool finite =
-        std::isfinite(rho[bad]) && rho[bad] > 0 && xi.allFinite() && v[bad].allFinite();
-    runError("particle id {} of {} '{}' at ({:.6g}) with density {:.6g} {}", set.id()[bad], kind,
-             set.name(), fmt::join(xi.data(), xi.data() + D, ", "), rho[bad],
-             finite ? "left the domain (constant/geometry: domain)"
-                    : "is not finite: the run is unstable (reduce cfl in system/sphSchemes or "
-                      "check the case)");
+    const double minDensity = checks_.minDensityRatio * eos_->rho0();
+    checkSet(fluid_, "phase", grid_, minDensity);
+    for (const auto& w : walls_) checkSet(w, "wall set", grid_, minDensity);
 }
 
 template <int D> double FluidSolver<D>::advance(double dtMax) {
@@ -494,6 +472,25 @@ template <int D> std::vector<std::string> FluidSolver<D>::describe() const {
         if (grid_.periodic(d)) per.push_back(std::string(1, "xyz"[d]));
     if (!per.empty()) out.push_back(fmt::format("  periodic axes: {}", fmt::join(per, ", ")));
     return out;
+}
+
+template <int D> void FluidSolver<D>::saveState(CheckpointWriter& out) const {
+    out.set(fluid_);
+    for (const auto& w : walls_) out.set(w);
+    out.integer("FluidSolver.nextId", nextId_);
+    integrator_->saveState(out);
+}
+
+template <int D> void FluidSolver<D>::loadState(CheckpointReader& in) {
+    in.set(fluid_);
+    for (auto& w : walls_) in.set(w);
+    nextId_ = in.integer("FluidSolver.nextId");
+    integrator_->loadState(in);
+}
+
+template <int D> std::string FluidSolver<D>::timeStepLimit() const {
+    return fmt::format("{}; {}", largestMagnitude(fluid_, "acceleration", "phase"),
+                       largestMagnitude(fluid_, "soundSpeed", "phase"));
 }
 
 template class FluidSolver<2>;

@@ -13,6 +13,7 @@
 #include "models/integrators/Integrator.h"
 #include "models/kernels/KernelTable.h"
 #include "models/viscosity/ArtificialViscosity.h"
+#include "solvers/ParticleChecks.h"
 #include "solvers/Solver.h"
 
 namespace tfsph {
@@ -28,6 +29,9 @@ public:
     std::vector<std::string> describe() const override;
     double estimatedTimeStep() const override;
     int rateEvaluationsPerStep() const override { return integrator_->rateEvaluationsPerStep(); }
+    void saveState(CheckpointWriter& out) const override;
+    void loadState(CheckpointReader& in) override;
+    std::string timeStepLimit() const override;
 
     std::vector<IntegratedSet<D>> integratedSets() override;
     void computeRates() override;
@@ -66,12 +70,12 @@ private:
     template <bool AV, bool LAM, bool DIFF> void fluidRates();
     void wallRates(std::size_t w);
     void checkParticles() const;
-    void checkSet(const ParticleSet<D>& set, const char* kind) const;
     void checkOverlap();
     void checkInsideDomain(const Dictionary& block, const std::string& name,
                            const std::vector<Vec<D>>& pts) const;
 
     std::string phaseName_ = "water";
+    ParticleChecks checks_;
     std::unique_ptr<Kernel> kernelModel_;
     std::string kernelName_, eosName_, avName_, viscName_, diffName_, integratorName_;
     KernelTable kernel_;

@@ -10,6 +10,8 @@
 
 namespace tfsph {
 
+class CheckpointReader;
+class CheckpointWriter;
 class PvdCollection;
 
 struct BlockCount {
@@ -32,6 +34,16 @@ public:
     virtual double estimatedTimeStep() const = 0;
     /// Pair-loop passes per time step (2 for the symplectic scheme).
     virtual int rateEvaluationsPerStep() const = 0;
+
+    /// Everything a bitwise-identical continuation needs (docs/architecture.md, "Checkpoint/
+    /// restart and diagnosis"): every particle set with `out.set(s)` (ids and all fields; the
+    /// count may have changed since the start) and every other piece of state that outlives a
+    /// step (next id, integrator state) as named records.
+    virtual void saveState(CheckpointWriter& out) const = 0;
+    /// Restores what saveState wrote into a solver freshly built from the same case.
+    virtual void loadState(CheckpointReader& in) = 0;
+    /// For a collapsed time step: the particles that limit it, named as in the run's errors.
+    virtual std::string timeStepLimit() const = 0;
 };
 
 /// Builds the solver for the case's dimension; reads every dictionary key it needs.

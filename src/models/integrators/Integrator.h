@@ -10,6 +10,8 @@
 
 namespace tfsph {
 
+class CheckpointReader;
+class CheckpointWriter;
 class Dictionary;
 
 template <int D> struct IntegratedSet {
@@ -39,6 +41,10 @@ public:
     virtual int rateEvaluationsPerStep() const = 0;
     /// Advances one step of at most `dtMax`; returns the step taken.
     virtual double advance(IntegrationSystem<D>& system, double dtMax) = 0;
+    /// State the scheme keeps outside the particle fields (a step counter) for checkpoints; a
+    /// scheme whose state lives in particle fields only (Symplectic) has nothing to add.
+    virtual void saveState(CheckpointWriter&) const {}
+    virtual void loadState(CheckpointReader&) {}
 };
 
 } // namespace tfsph

@@ -1,5 +1,6 @@
 #include "models/integrators/VerletIntegrator.h"
 
+#include "core/Checkpoint.h"
 #include "core/Registry.h"
 
 #include <algorithm>
@@ -54,6 +55,15 @@ template <int D> double VerletIntegrator<D>::advance(IntegrationSystem<D>& syste
     }
     system.stateChanged();
     return dt;
+}
+
+// The step counter decides which steps are Euler steps, so a resumed run needs it.
+template <int D> void VerletIntegrator<D>::saveState(CheckpointWriter& out) const {
+    out.integer("Verlet.step", step_);
+}
+
+template <int D> void VerletIntegrator<D>::loadState(CheckpointReader& in) {
+    step_ = in.integer("Verlet.step");
 }
 
 template class VerletIntegrator<2>;

@@ -14,6 +14,8 @@ public:
     void prepare(IntegrationSystem<D>& system) override;
     int rateEvaluationsPerStep() const override { return 1; }
     double advance(IntegrationSystem<D>& system, double dtMax) override;
+    void saveState(CheckpointWriter& out) const override;
+    void loadState(CheckpointReader& in) override;
 
 private:
     int eulerEvery_;

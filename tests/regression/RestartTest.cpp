@@ -1,0 +1,199 @@
+// Checkpoint and restart: a run stopped and resumed gives the same particles, bit for bit, as the
+// uninterrupted run at the same step (2D with particles removed through the domain's faces, so
+// the count changes before and after the checkpoint; 3D with the Verlet scheme, whose step
+// counter is state outside the particles), through the Solver interface and through the time
+// loop (VTK series included); a checkpoint of another case, build or dimension, or a damaged
+// one, is refused with a message that says which.
+
+#include "core/Checkpoint.h"
+#include "io/Case.h"
+#include "io/CaseIdentity.h"
+#include "solvers/RunControl.h"
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+
+#include <limits>
+
+using namespace tfsph;
+
+namespace {
+
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+
+/// Every record a solver saves: equal bytes mean bitwise-equal particles and solver state.
+std::string stateOf(const Solver& s) {
+    CheckpointWriter w;
+    s.saveState(w);
+    return w.records();
+}
+
+void advance(Solver& s, int steps) {
+    for (int k = 0; k < steps; ++k) s.advance(kNoLimit);
+}
+
+/// Runs `total` steps in one go and as `split` steps, a checkpoint file and a fresh solver;
+/// returns the particle counts at 0, split and total.
+std::vector<std::size_t> expectSameAfterRestart(const std::string& dir, int split, int total) {
+    Case c(dir);
+    auto whole = makeSolver(c);
+    const std::size_t n0 = whole->particleCount();
+    advance(*whole, total);
+
+    auto first = makeSolver(c);
+    advance(*first, split);
+    const std::size_t nSplit = first->particleCount();
+    CheckpointWriter w;
+    first->saveState(w);
+    const std::string file = dir + "/split.ckpt";
+    w.writeFile(file, identityOf(c));
+    first.reset();
+
+    auto resumed = makeSolver(c);
+    auto in = CheckpointReader::fromFile(file, identityOf(c));
+    resumed->loadState(in);
+    in.finish();
+    advance(*resumed, total - split);
+    EXPECT_EQ(resumed->particleCount(), whole->particleCount());
+    EXPECT_TRUE(stateOf(*resumed) == stateOf(*whole))
+        << "the resumed run differs from the uninterrupted one after " << total << " steps";
+    return {n0, nSplit, whole->particleCount()};
+}
+
+TEST(Restart, ResumedSolverIsBitwiseIdentical2DWhileParticlesLeave) {
+    auto dir = test::fallingColumn("restart2D", "remove");
+    auto n = expectSameAfterRestart(dir, 25, 60);
+    EXPECT_LT(n[1], n[0]) << "particles must have left before the checkpoint";
+    EXPECT_LT(n[2], n[1]) << "and after it";
+}
+
+TEST(Restart, ResumedSolverIsBitwiseIdentical3DVerlet) {
+    auto dir = test::copyTutorial("damBreak3D", "restart3D");
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.0057");
+    test::setKey(dir, "system/sphSchemes", "timeIntegration", "{type: Verlet, eulerEvery: 7}");
+    expectSameAfterRestart(dir, 11, 30); // not a multiple of eulerEvery: the counter matters
+}
+
+/// The time loop: maxSteps `split`, then `-restart latest` to `total`, against one run to
+/// `total` in another directory: same state, same .pvd, same last .vtp files.
+TEST(Restart, ResumedTimeLoopWritesTheSameSeries) {
+    auto once = test::fallingColumn("restartLoopOnce", "remove");
+    auto twice = test::fallingColumn("restartLoopTwice", "remove");
+    for (const auto& d : {once, twice}) {
+        test::setKey(d, "system/controlDict", "writeInterval", "0.0005");
+        test::setKey(d, "system/controlDict", "checkpoint", "{interval: 0.001, keep: 2}");
+    }
+    auto runTo = [](const std::string& dir, long steps, const std::string& restart) {
+        Case c(dir);
+        auto p = prepareRun(c);
+        p.control.maxSteps = steps;
+        p.control.restart = restart;
+        auto summary = run(c, *p.solver, p.control);
+        return std::make_pair(stateOf(*p.solver), summary);
+    };
+    const auto whole = runTo(once, 70, "none");
+    const auto first = runTo(twice, 33, "none");
+    EXPECT_EQ(first.second.steps, 33);
+    EXPECT_NE(first.second.lastCheckpoint.find("step_000000033.ckpt"), std::string::npos);
+    const auto resumed = runTo(twice, 70, "latest");
+    EXPECT_EQ(resumed.second.steps, 70);
+    EXPECT_EQ(resumed.second.time, whole.second.time);
+    EXPECT_EQ(resumed.second.writes, whole.second.writes);
+    EXPECT_TRUE(resumed.first == whole.first) << "state after the resumed run differs";
+    const std::string a = test::readFile(once + "/VTK/restartLoopOnce.pvd");
+    const std::string b = test::readFile(twice + "/VTK/restartLoopTwice.pvd");
+    EXPECT_EQ(a, b);
+    const std::string last = fmt::format("/VTK/water/water_{:06d}.vtp", whole.second.writes - 1);
+    EXPECT_FALSE(test::readFile(once + last).empty());
+    EXPECT_TRUE(test::readFile(once + last) == test::readFile(twice + last)) << last;
+    // keep: 2 -> only the two newest checkpoints remain, and no temporary file.
+    std::size_t files = 0;
+    for (const auto& e : test::fs::directory_iterator(twice + "/checkpoint")) {
+        EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+        ++files;
+    }
+    EXPECT_EQ(files, 2u);
+}
+
+/// A checkpoint written by the 2D falling column, and its case.
+struct Written {
+    std::string dir, file;
+};
+Written writeCheckpoint(const std::string& name) {
+    Written w{test::fallingColumn(name, "stop"), ""};
+    Case c(w.dir);
+    auto p = prepareRun(c);
+    p.control.maxSteps = 3;
+    p.control.checkpoint.interval = 1.0;
+    w.file = run(c, *p.solver, p.control).lastCheckpoint;
+    return w;
+}
+
+std::string refusal(const std::string& dir, const std::string& file) {
+    try {
+        Case c(dir);
+        auto p = prepareRun(c);
+        p.control.restart = file;
+        run(c, *p.solver, p.control);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(Restart, CheckpointOfAnotherCaseIsRefused) {
+    auto w = writeCheckpoint("refuseCase");
+    test::setKey(w.dir, "constant/phaseProperties", "water.rho0", "998");
+    auto m = refusal(w.dir, w.file);
+    EXPECT_NE(m.find("refusing to restart"), std::string::npos) << m;
+    EXPECT_NE(m.find("constant/phaseProperties differs"), std::string::npos) << m;
+    EXPECT_EQ(m.find("system/controlDict differs"), std::string::npos) << m;
+}
+
+TEST(Restart, RestartableKeysMayChange) {
+    auto w = writeCheckpoint("allowedChange");
+    test::setKey(w.dir, "system/controlDict", "endTime", "0.5");
+    test::setKey(w.dir, "system/controlDict", "diagnosis", "{escapedParticles: remove}");
+    EXPECT_EQ(refusal(w.dir, w.file), "");
+}
+
+TEST(Restart, CheckpointOfAnotherDimensionIsRefused) {
+    auto w = writeCheckpoint("refuseDimension");
+    auto dir3 = test::copyTutorial("damBreak3D", "refuseDimension3D");
+    test::setKey(dir3, "constant/geometry", "particleSpacing", "0.0114");
+    auto m = refusal(dir3, w.file);
+    EXPECT_NE(m.find("written by a 2D run; this case is 3D"), std::string::npos) << m;
+}
+
+TEST(Restart, CheckpointOfAnotherBuildIsRefused) {
+    auto w = writeCheckpoint("refuseBuild");
+    Case c(w.dir);
+    auto id = identityOf(c);
+    id.build = "tfsph 0.0.1, build 0123abcd";
+    auto in = CheckpointReader::fromFile(w.file, identityOf(c));
+    CheckpointWriter copy;
+    auto s = makeSolver(c);
+    s->loadState(in);
+    s->saveState(copy);
+    copy.writeFile(w.dir + "/other.ckpt", id);
+    auto m = refusal(w.dir, w.dir + "/other.ckpt");
+    EXPECT_NE(m.find("written by tfsph 0.0.1, build 0123abcd; this is tfsph"), std::string::npos)
+        << m;
+}
+
+TEST(Restart, DamagedOrMissingCheckpointIsRefused) {
+    auto w = writeCheckpoint("refuseDamaged");
+    std::string bytes = test::readFile(w.file);
+    std::ofstream(w.dir + "/truncated.ckpt", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    EXPECT_NE(refusal(w.dir, "truncated.ckpt").find("damaged or truncated"), std::string::npos);
+    bytes[bytes.size() - 20] ^= 1;
+    std::ofstream(w.dir + "/flipped.ckpt", std::ios::binary) << bytes;
+    EXPECT_NE(refusal(w.dir, "flipped.ckpt").find("checksum mismatch"), std::string::npos);
+    test::writeFile(w.dir, "text.ckpt", "hello");
+    EXPECT_NE(refusal(w.dir, "text.ckpt").find("not a tfsph checkpoint"), std::string::npos);
+    auto fresh = test::fallingColumn("refuseNone", "stop");
+    EXPECT_NE(refusal(fresh, "latest").find("holds no checkpoint"), std::string::npos);
+}
+
+} // namespace
