@@ -107,7 +107,8 @@ private:
         lastWrite_ = s_.time;
     }
     void progress(double dt);
-    [[noreturn]] void blowUp(const std::string& what);
+    /// Stops the run: `what` went wrong in step `step`, which started at `from` [s].
+    [[noreturn]] void blowUp(const std::string& what, long step, double from);
     [[noreturn]] void interrupt(int sig);
 
     const Case& c_;
@@ -198,7 +199,7 @@ void TimeLoop::step() {
     try {
         dt = solver_.advance(dtMax);
     } catch (const RunError& e) {
-        blowUp(e.what());
+        blowUp(e.what(), s_.steps + 1, s_.time);
     }
     s_.time += dt;
     ++s_.steps;
@@ -210,7 +211,8 @@ void TimeLoop::afterStep(double dt, double dtMax) {
     if (dt < dtMax && dt < control_.minTimeStepRatio * dtEstimate_)
         blowUp(fmt::format("the time step collapsed to {:.3g} s, below diagnosis.minTimeStepRatio "
                            "({}) times the initial estimate {:.3g} s (system/controlDict): {}",
-                           dt, control_.minTimeStepRatio, dtEstimate_, solver_.timeStepLimit()));
+                           dt, control_.minTimeStepRatio, dtEstimate_, solver_.timeStepLimit()),
+               s_.steps, s_.time - dt);
     if (s_.time >= nextWrite_ - eps_) {
         write();
         nextWrite_ += control_.writeInterval;
@@ -237,7 +239,7 @@ void TimeLoop::progress(double dt) {
                     (s_.steps - startStep_) / elapsed, clock(eta)));
 }
 
-void TimeLoop::blowUp(const std::string& what) {
+void TimeLoop::blowUp(const std::string& what, long step, double from) {
     Log::instance().endProgress();
     std::string lastGood = fmt::format("the last state written is t = {:.6g} s", lastWrite_);
     if (lastGoodStep_ >= 0) {
@@ -249,7 +251,7 @@ void TimeLoop::blowUp(const std::string& what) {
                                "write {}",
                                lastGoodStep_, lastGoodTime_, pvd_.pvdPath(), s_.writes - 1);
     }
-    runError("step {} (from t = {:.6g} s): {}\n{}", s_.steps + 1, s_.time, what, lastGood);
+    runError("step {} (from t = {:.6g} s): {}\n{}", step, from, what, lastGood);
 }
 
 void TimeLoop::interrupt(int sig) {
