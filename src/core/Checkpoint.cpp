@@ -145,58 +145,63 @@ std::string buildIdentity() {
 
 // ---------------------------------------------------------------------------------------------
 
-void CheckpointWriter::begin(char type, const std::string& name) {
+std::size_t CheckpointWriter::begin(char type, const std::string& name) {
     records_ += type;
     putString(records_, name);
+    put(records_, std::uint64_t{0}); // the payload's size, set by end()
+    return records_.size();
+}
+
+void CheckpointWriter::end(std::size_t payloadStart) {
+    const auto size = static_cast<std::uint64_t>(records_.size() - payloadStart);
+    std::memcpy(records_.data() + payloadStart - sizeof(size), &size, sizeof(size));
 }
 
 void CheckpointWriter::scalar(const std::string& name, double v) {
-    begin('d', name);
-    put(records_, static_cast<std::uint64_t>(sizeof(double)));
+    const auto start = begin('d', name);
     put(records_, v);
+    end(start);
 }
 
 void CheckpointWriter::integer(const std::string& name, std::int64_t v) {
-    begin('i', name);
-    put(records_, static_cast<std::uint64_t>(sizeof(v)));
+    const auto start = begin('i', name);
     put(records_, v);
+    end(start);
 }
 
 void CheckpointWriter::doubles(const std::string& name, const std::vector<double>& v) {
-    begin('D', name);
-    put(records_, static_cast<std::uint64_t>(v.size() * sizeof(double)));
+    const auto start = begin('D', name);
     putBytes(records_, v.data(), v.size() * sizeof(double));
+    end(start);
 }
 
 void CheckpointWriter::strings(const std::string& name, const std::vector<std::string>& v) {
-    std::string payload;
-    put(payload, static_cast<std::uint64_t>(v.size()));
-    for (const auto& s : v) putString(payload, s);
-    begin('S', name);
-    put(records_, static_cast<std::uint64_t>(payload.size()));
-    records_ += payload;
+    const auto start = begin('S', name);
+    put(records_, static_cast<std::uint64_t>(v.size()));
+    for (const auto& s : v) putString(records_, s);
+    end(start);
 }
 
+// Written straight into records_ (no temporary buffer): a per-step snapshot then reuses the
+// same memory every step instead of faulting in fresh pages.
 template <int D> void CheckpointWriter::set(const ParticleSet<D>& s) {
     static_assert(sizeof(Vec<D>) == D * sizeof(double), "vector fields must be packed doubles");
     const std::size_t n = s.size();
-    std::string payload;
-    put(payload, static_cast<std::uint64_t>(n));
-    put(payload, static_cast<std::uint32_t>(D));
-    putBytes(payload, s.id().data(), n * sizeof(Index));
-    put(payload, static_cast<std::uint32_t>(s.scalars().size()));
+    const auto start = begin('P', "set:" + s.name());
+    put(records_, static_cast<std::uint64_t>(n));
+    put(records_, static_cast<std::uint32_t>(D));
+    putBytes(records_, s.id().data(), n * sizeof(Index));
+    put(records_, static_cast<std::uint32_t>(s.scalars().size()));
     for (const auto& [name, f] : s.scalars()) {
-        putString(payload, name);
-        putBytes(payload, f.data(), n * sizeof(double));
+        putString(records_, name);
+        putBytes(records_, f.data(), n * sizeof(double));
     }
-    put(payload, static_cast<std::uint32_t>(s.vectors().size()));
+    put(records_, static_cast<std::uint32_t>(s.vectors().size()));
     for (const auto& [name, f] : s.vectors()) {
-        putString(payload, name);
-        putBytes(payload, f.data(), n * sizeof(Vec<D>));
+        putString(records_, name);
+        putBytes(records_, f.data(), n * sizeof(Vec<D>));
     }
-    begin('P', "set:" + s.name());
-    put(records_, static_cast<std::uint64_t>(payload.size()));
-    records_ += payload;
+    end(start);
 }
 
 void CheckpointWriter::writeFile(const std::string& path, const CheckpointIdentity& id) const {

@@ -51,7 +51,9 @@ public:
     void writeFile(const std::string& path, const CheckpointIdentity& id) const;
 
 private:
-    void begin(char type, const std::string& name);
+    /// Starts a record; returns where its payload starts, for end() to record its size.
+    std::size_t begin(char type, const std::string& name);
+    void end(std::size_t payloadStart);
     std::string records_;
 };
 
