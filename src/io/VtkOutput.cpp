@@ -110,9 +110,7 @@ template void writeVtp<3>(const std::string&, const ParticleSet<3>&,
                           const std::vector<std::string>&, const std::vector<std::string>&);
 
 PvdCollection::PvdCollection(std::string dir, std::string caseName)
-    : dir_(std::move(dir)), caseName_(std::move(caseName)) {
-    fs::create_directories(dir_);
-}
+    : dir_(std::move(dir)), caseName_(std::move(caseName)) {}
 
 std::string PvdCollection::pvdPath() const {
     return (fs::path(dir_) / (caseName_ + ".pvd")).string();
@@ -160,6 +158,7 @@ void PvdCollection::write() const {
             fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"{}\" name=\"{}\" file=\"{}\"/>\n",
                         e.time, e.part, e.name, e.file);
     text += "  </Collection>\n</VTKFile>\n";
+    fs::create_directories(dir_); // at the first write: a refused case leaves no VTK/
     writeFileAtomically(pvdPath(), text);
 }
 

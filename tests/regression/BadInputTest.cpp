@@ -1,6 +1,6 @@
 // A corpus of broken cases (mutations of tutorials/damBreak2D): each is refused with an
 // InputError naming the file, the key (and line) and what is allowed, before any output is
-// written; the application exits 1 with the message and no signal.
+// written (no VTK/, no checkpoint/); the application exits 1 with the message and no signal.
 
 #include "io/Case.h"
 #include "solvers/RunControl.h"
@@ -109,6 +109,18 @@ std::vector<BrokenCase> corpus() {
              set(d, "constant/geometry", "domain.max", "[0.0, 0.25]");
          },
          {"periodic axis must be at least 3 kernel supports"}},
+        {"unknownEscapedParticlesChoice",
+         [](auto d) { set(d, "system/controlDict", "diagnosis", "{escapedParticles: delete}"); },
+         {"system/controlDict:", "diagnosis.escapedParticles", "'delete'", "stop, remove"}},
+        {"checkpointKeepOutOfRange",
+         [](auto d) { set(d, "system/controlDict", "checkpoint", "{interval: 0.1, keep: 0}"); },
+         {"system/controlDict:", "checkpoint.keep", ">= 1"}},
+        {"restartWithoutCheckpoint",
+         [](auto d) { set(d, "system/controlDict", "restart", "latest"); },
+         {"restart: latest", "holds no checkpoint", "checkpoint.interval"}},
+        {"restartFromMissingFile",
+         [](auto d) { set(d, "system/controlDict", "restart", "checkpoint/nothing.ckpt"); },
+         {"checkpoint/nothing.ckpt", "cannot open the checkpoint"}},
     };
 }
 
@@ -121,7 +133,9 @@ TEST_P(BadInput, IsRefusedWithFileKeyAndWhatIsAllowed) {
     std::string message;
     try {
         Case c(dir);
-        prepareRun(c);
+        auto p = prepareRun(c);
+        p.control.maxSteps = 1; // an accepted case runs one step and writes
+        run(c, *p.solver, p.control);
     } catch (const InputError& e) {
         message = e.what();
     }
@@ -129,6 +143,22 @@ TEST_P(BadInput, IsRefusedWithFileKeyAndWhatIsAllowed) {
     for (const auto& s : bc.expected)
         EXPECT_NE(message.find(s), std::string::npos) << "missing '" << s << "' in:\n" << message;
     EXPECT_FALSE(test::fs::exists(dir + "/VTK")) << "no output may be written for a refused case";
+}
+
+TEST_P(BadInput, ApplicationExitsOneWithoutSignalOrOutput) {
+    const auto& bc = GetParam();
+    auto dir = test::copyTutorial("damBreak2D", "badApp_" + bc.name);
+    bc.breakIt(dir);
+    std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir +
+                      " -maxSteps 1 > " + dir + "/out.txt 2>&1";
+    const int status = std::system(cmd.c_str());
+    const std::string out = test::readFile(dir + "/out.txt");
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal:\n" << out;
+    EXPECT_EQ(WEXITSTATUS(status), 1) << out;
+    EXPECT_NE(out.find("input error"), std::string::npos) << out;
+    EXPECT_NE(out.find(bc.expected.front()), std::string::npos) << out;
+    for (const char* partial : {"/VTK", "/checkpoint"})
+        EXPECT_FALSE(test::fs::exists(dir + partial)) << partial << " written for a refused case";
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(corpus()),

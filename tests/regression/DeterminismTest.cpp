@@ -1,6 +1,9 @@
 // Results do not depend on the OpenMP thread count: 1 and 2 threads give bitwise-identical
-// particles (every field, matched by id) after 150 dam-break steps, 2D and 3D.
+// particles (every field, matched by id) after 150 dam-break steps, 2D and 3D; and the checksum
+// of the whole solver state (every set, walls included, every field, ids and order) is the same
+// for 1 thread, 2 threads and a repeated 2-thread run.
 
+#include "core/Checkpoint.h"
 #include "io/Case.h"
 #include "solvers/FluidSolver.h"
 
@@ -10,6 +13,7 @@
 #include "TestSupport.h"
 
 #include <cstring>
+#include <iostream>
 #include <limits>
 
 using namespace tfsph;
@@ -48,6 +52,39 @@ template <int D> void expectBitwiseEqual(const std::string& dir) {
         EXPECT_EQ(std::memcmp(row.data(), other.data(), row.size() * sizeof(double)), 0)
             << "particle " << id;
     }
+}
+
+/// FNV-1a of every record the solver saves after `steps` steps with `threads` threads.
+std::uint64_t stateChecksum(const std::string& dir, int threads, int steps) {
+    omp_set_num_threads(threads);
+    Case c(dir);
+    auto s = makeSolver(c);
+    for (int k = 0; k < steps; ++k) s->advance(std::numeric_limits<double>::infinity());
+    CheckpointWriter w;
+    s->saveState(w);
+    omp_set_num_threads(2);
+    return fnv1a(w.records().data(), w.records().size());
+}
+
+void expectOneChecksum(const std::string& dir, int steps) {
+    const auto one = stateChecksum(dir, 1, steps);
+    EXPECT_EQ(stateChecksum(dir, 2, steps), one) << "2 threads differ from 1";
+    EXPECT_EQ(stateChecksum(dir, 2, steps), one) << "a repeated run differs";
+    std::cout << "state checksum after " << steps << " steps: " << std::hex << one << std::dec
+              << "\n";
+}
+
+TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRuns2D) {
+    auto dir = test::copyTutorial("damBreak2D", "checksum2D");
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");
+    expectOneChecksum(dir, 100);
+}
+
+TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRuns3D) {
+    auto dir = test::copyTutorial("damBreak3D", "checksum3D");
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.0057");
+    test::setKey(dir, "system/sphSchemes", "timeIntegration", "{type: Verlet}");
+    expectOneChecksum(dir, 60);
 }
 
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical2D) {
