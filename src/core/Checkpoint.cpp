@@ -11,7 +11,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -54,7 +53,7 @@ struct Cursor {
     std::size_t pos, end;
     const std::string& origin;
     void need(std::size_t n) const {
-        if (n > end - pos)
+        if (pos > end || n > end - pos)
             inputError("{}: the checkpoint is damaged or truncated (a record ends beyond its "
                        "data); delete it and restart from an older one",
                        origin);
@@ -65,6 +64,11 @@ struct Cursor {
         std::memcpy(&v, data.data() + pos, sizeof(T));
         pos += sizeof(T);
         return v;
+    }
+    /// `count` items of `each` bytes follow (checked without overflow).
+    void needItems(std::size_t count, std::size_t each) const {
+        need(0);
+        if (count > (end - pos) / each) need(end - pos + 1);
     }
     std::string getString() {
         const auto n = get<std::uint32_t>();
@@ -295,7 +299,7 @@ CheckpointReader CheckpointReader::fromFile(const std::string& path,
                    "case and build that wrote it, or start afresh with restart: none",
                    path, fmt::join(problems, "\n  "));
     const auto size = c.get<std::uint64_t>();
-    c.need(size + sizeof(std::uint64_t));
+    c.need(size);
     std::string records = bytes.substr(c.pos, size);
     c.pos += size;
     if (c.get<std::uint64_t>() != fnv1a(records.data(), records.size()))
@@ -316,16 +320,12 @@ CheckpointReader::Record& CheckpointReader::take(char type, const std::string& n
 
 double CheckpointReader::scalar(const std::string& name) {
     const auto& r = take('d', name);
-    double v;
-    std::memcpy(&v, data_.data() + r.offset + 0, sizeof(v));
-    return v;
+    return Cursor{data_, r.offset, r.offset + r.size, origin_}.get<double>();
 }
 
 std::int64_t CheckpointReader::integer(const std::string& name) {
     const auto& r = take('i', name);
-    std::int64_t v;
-    std::memcpy(&v, data_.data() + r.offset, sizeof(v));
-    return v;
+    return Cursor{data_, r.offset, r.offset + r.size, origin_}.get<std::int64_t>();
 }
 
 std::vector<double> CheckpointReader::doubles(const std::string& name) {
@@ -338,7 +338,9 @@ std::vector<double> CheckpointReader::doubles(const std::string& name) {
 std::vector<std::string> CheckpointReader::strings(const std::string& name) {
     const auto& r = take('S', name);
     Cursor c{data_, r.offset, r.offset + r.size, origin_};
-    std::vector<std::string> v(c.get<std::uint64_t>());
+    const auto count = c.get<std::uint64_t>();
+    c.needItems(count, sizeof(std::uint32_t)); // each string has at least its length
+    std::vector<std::string> v(count);
     for (auto& s : v) s = c.getString();
     return v;
 }
@@ -357,7 +359,7 @@ template <int D> void CheckpointReader::set(ParticleSet<D>& s) {
     const auto n = static_cast<std::size_t>(c.get<std::uint64_t>());
     if (c.get<std::uint32_t>() != D)
         inputError("{}: set '{}' was written by a run of another dimension", origin_, s.name());
-    c.need(n * sizeof(Index));
+    c.needItems(n, sizeof(Index));
     s.resize(n);
     c.getBytes(s.id().data(), n * sizeof(Index));
     auto fields = [&](auto& map, auto fieldOf, std::size_t bytesPer, const char* kind) {
@@ -414,12 +416,17 @@ std::string CheckpointDirectory::pathFor(long step) const {
 std::vector<std::pair<long, std::string>> CheckpointDirectory::files() const {
     std::vector<std::pair<long, std::string>> out;
     if (!fs::is_directory(dir_)) return out;
-    static const std::regex pattern(R"(step_(\d+)\.ckpt)");
     for (const auto& e : fs::directory_iterator(dir_)) {
-        std::smatch m;
         const std::string name = e.path().filename().string();
-        if (e.is_regular_file() && std::regex_match(name, m, pattern))
-            out.emplace_back(std::stol(m[1].str()), e.path().string());
+        const std::string prefix = "step_", suffix = ".ckpt";
+        if (!e.is_regular_file() || name.size() <= prefix.size() + suffix.size() ||
+            name.compare(0, prefix.size(), prefix) != 0 ||
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+            continue;
+        const std::string digits =
+            name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+        if (digits.find_first_not_of("0123456789") == std::string::npos)
+            out.emplace_back(std::stol(digits), e.path().string());
     }
     std::sort(out.begin(), out.end());
     return out;
