@@ -11,6 +11,23 @@ endif()
 
 option(TFSPH_NATIVE "Optimise for the build machine (-march=native)" OFF)
 option(TFSPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TFSPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TFSPH_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+
+if(TFSPH_SANITIZE OR TFSPH_FUZZ)
+  # Every target, library included, so that a fault in tfsph's own code is caught where it is.
+  set(TFSPH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer)
+  add_compile_options(${TFSPH_SANITIZER_FLAGS})
+  add_link_options(${TFSPH_SANITIZER_FLAGS})
+endif()
+if(TFSPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TFSPH_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage feedback from the library's code, not only from the fuzz target's.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 
@@ -29,6 +46,10 @@ if(TFSPH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(TFSPH_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 
 install(DIRECTORY etc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfsph/etc)

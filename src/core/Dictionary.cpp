@@ -48,6 +48,21 @@ std::string typeName(const std::vector<double>*) {
 }
 
 namespace {
+/// YAML allows a list or a map as a key ("{a: 1}: 2"); no dictionary has one, and every lookup
+/// and message takes keys as names, so such a key is refused where it is (found by fuzzing).
+void checkKeysAreNames(const YAML::Node& node, const std::string& displayName) {
+    if (node.IsSequence())
+        for (const auto& child : node) checkKeysAreNames(child, displayName);
+    if (!node.IsMap()) return;
+    for (const auto& kv : node) {
+        if (!kv.first.IsScalar())
+            inputError("{}:{}:{}: a key must be a plain name, found a {} used as a key",
+                       displayName, kv.first.Mark().line + 1, kv.first.Mark().column + 1,
+                       kv.first.IsMap() ? "dictionary" : "list or empty value");
+        checkKeysAreNames(kv.second, displayName);
+    }
+}
+
 YAML::Node parseOrThrow(const std::string& text, const std::string& displayName) {
     YAML::Node root;
     try {
@@ -60,6 +75,7 @@ YAML::Node parseOrThrow(const std::string& text, const std::string& displayName)
     if (!root.IsMap())
         inputError("{}:{}: expected a dictionary of 'key: value' lines at the top level",
                    displayName, root.Mark().line + 1);
+    checkKeysAreNames(root, displayName);
     return root;
 }
 } // namespace

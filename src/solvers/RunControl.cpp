@@ -158,6 +158,7 @@ void TimeLoop::resume(const std::string& path) {
     in.finish();
     checkpointStep_ = startStep_ = s_.steps;
     startTime_ = s_.time;
+    s_.lastCheckpoint = path;
     info("Resuming from {}: step {}, t = {:.6g} s, {} particles", path, s_.steps, s_.time,
          solver_.particleCount());
 }

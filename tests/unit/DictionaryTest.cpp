@@ -80,6 +80,17 @@ TEST(Dictionary, NestedUnknownKeyInList) {
     EXPECT_NE(msg.find("constant/geometry:2:"), std::string::npos) << msg;
 }
 
+// Found by tests/fuzz: a map used as a key made where() throw yaml-cpp's BadConversion.
+TEST(Dictionary, KeyThatIsNotANameIsAClearError) {
+    auto msg = errorOf(
+        [] { Dictionary::fromString("walls:\n  - {name: a}\n  - {name: b, max: 1}: 2\n", "geo"); });
+    EXPECT_NE(msg.find("geo:3:5: a key must be a plain name, found a dictionary used as a key"),
+              std::string::npos)
+        << msg;
+    msg = errorOf([] { Dictionary::fromString("[1, 2]: 3\n", "x"); });
+    EXPECT_NE(msg.find("x:1:1: a key must be a plain name"), std::string::npos) << msg;
+}
+
 TEST(Dictionary, MalformedYamlIsAClearError) {
     auto msg = errorOf([] { Dictionary::fromString("a: [1, 2\nb: 3\n", "system/sphSchemes"); });
     EXPECT_NE(msg.find("system/sphSchemes:"), std::string::npos) << msg;
