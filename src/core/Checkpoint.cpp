@@ -442,6 +442,12 @@ std::string CheckpointDirectory::latest() const {
     return all.back().second;
 }
 
+std::size_t CheckpointDirectory::clear() const {
+    const auto all = files();
+    for (const auto& f : all) fs::remove(f.second);
+    return all.size();
+}
+
 void CheckpointDirectory::prune(long step, int keep) const {
     std::vector<std::string> older;
     for (const auto& [s, path] : files())

@@ -99,6 +99,8 @@ public:
     /// Deletes all but the `keep` newest files older than or at `step`, and stale temporary
     /// files of killed runs.
     void prune(long step, int keep) const;
+    /// Deletes every checkpoint (a fresh run starts a new series); returns how many.
+    std::size_t clear() const;
     const std::string& dir() const { return dir_; }
 
 private:

@@ -15,10 +15,9 @@ namespace tfsph {
 
 /// The keys of `diagnosis` in system/controlDict that the particle checks use.
 struct ParticleChecks {
-    ParticleChecks() = default;
     explicit ParticleChecks(const Dictionary& controlDict);
-    double minDensityRatio = 0.5; ///< stop when rho < minDensityRatio * rho0
-    bool removeEscaped = false;   ///< remove particles that leave the domain instead of stopping
+    double minDensityRatio; ///< stop when rho < minDensityRatio * rho0
+    bool removeEscaped;     ///< remove particles that leave the domain instead of stopping
 };
 
 /// Stops the run (RunError) at the lowest-index particle of `set` with a non-finite value in

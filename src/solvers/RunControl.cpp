@@ -131,6 +131,10 @@ private:
 void TimeLoop::start() {
     nextWrite_ = control_.writeInterval;
     if (control_.restart == "none") {
+        // Checkpoints of an earlier run belong to another series: restart: latest must not
+        // pick one of them after this run.
+        if (const auto n = checkpoints_.clear())
+            info("Removed {} checkpoint(s) of an earlier run from {}", n, checkpoints_.dir());
         write();
     } else {
         namespace fs = std::filesystem;

@@ -182,6 +182,16 @@ TEST(Restart, CheckpointOfAnotherBuildIsRefused) {
         << m;
 }
 
+TEST(Restart, FreshRunStartsANewSeries) {
+    auto w = writeCheckpoint("freshSeries");
+    ASSERT_TRUE(test::fs::exists(w.file));
+    Case c(w.dir);
+    auto p = prepareRun(c);
+    p.control.maxSteps = 2;
+    run(c, *p.solver, p.control);
+    EXPECT_FALSE(test::fs::exists(w.file)) << "restart: latest would resume the earlier run";
+}
+
 TEST(Restart, DamagedOrMissingCheckpointIsRefused) {
     auto w = writeCheckpoint("refuseDamaged");
     std::string bytes = test::readFile(w.file);
