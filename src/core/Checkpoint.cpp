@@ -252,6 +252,10 @@ void CheckpointReader::index() {
         const std::string name = c.getString();
         const auto size = c.get<std::uint64_t>();
         c.need(size);
+        if (records_.count(name))
+            inputError("{}: record '{}' appears twice (two components of the solver use one "
+                       "name)",
+                       origin_, name);
         records_[name] = {type, c.pos, static_cast<std::size_t>(size)};
         c.pos += size;
     }
@@ -343,6 +347,18 @@ std::vector<std::string> CheckpointReader::strings(const std::string& name) {
     std::vector<std::string> v(count);
     for (auto& s : v) s = c.getString();
     return v;
+}
+
+std::pair<const char*, std::size_t> CheckpointReader::arrayBytes(const std::string& name,
+                                                                 std::size_t each) {
+    const auto& r = take('A', name);
+    Cursor c{data_, r.offset, r.offset + r.size, origin_};
+    const auto stored = c.get<std::uint32_t>();
+    const std::size_t bytes = r.offset + r.size - c.pos;
+    if (stored != each || bytes % each != 0)
+        inputError("{}: record '{}' holds elements of {} bytes; this build reads {} bytes", origin_,
+                   name, stored, each);
+    return {data_.data() + c.pos, bytes};
 }
 
 namespace {

@@ -11,8 +11,10 @@
 #include "core/ParticleSet.h"
 
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -41,6 +43,16 @@ public:
     void integer(const std::string& name, std::int64_t v);
     void doubles(const std::string& name, const std::vector<double>& v);
     void strings(const std::string& name, const std::vector<std::string>& v);
+    /// A solver's own array of plain values (a neighbour list, positions at its build), with
+    /// the element size, so that a reader of another element type refuses it.
+    template <class T> void array(const std::string& name, const std::vector<T>& v) {
+        static_assert(std::is_trivially_copyable_v<T>, "array records hold plain values");
+        const auto start = begin('A', name);
+        const auto each = static_cast<std::uint32_t>(sizeof(T));
+        records_.append(reinterpret_cast<const char*>(&each), sizeof(each));
+        records_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+        end(start);
+    }
     /// Every field (scalar and vector, by name) and the ids of `set`, as record "set:<name>".
     template <int D> void set(const ParticleSet<D>& s);
 
@@ -70,6 +82,13 @@ public:
     std::int64_t integer(const std::string& name);
     std::vector<double> doubles(const std::string& name);
     std::vector<std::string> strings(const std::string& name);
+    template <class T> std::vector<T> array(const std::string& name) {
+        static_assert(std::is_trivially_copyable_v<T>, "array records hold plain values");
+        const auto bytes = arrayBytes(name, sizeof(T));
+        std::vector<T> v(bytes.second / sizeof(T));
+        if (!v.empty()) std::memcpy(v.data(), bytes.first, bytes.second);
+        return v;
+    }
     /// Replaces the particles of `s` with record "set:<name>": count, ids and every field. The
     /// stored fields must be exactly those of `s` (same solver and models).
     template <int D> void set(ParticleSet<D>& s);
@@ -84,6 +103,8 @@ private:
         bool read = false;
     };
     Record& take(char type, const std::string& name);
+    /// The payload of array record `name` after checking its element size.
+    std::pair<const char*, std::size_t> arrayBytes(const std::string& name, std::size_t each);
     void index();
     std::string data_, origin_;
     std::map<std::string, Record> records_;

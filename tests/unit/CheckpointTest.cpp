@@ -42,6 +42,7 @@ TEST(Checkpoint, RecordsRoundTripBitwise) {
     w.integer("step", -1234567890123);
     w.doubles("list", {1.5, -0.0, 1e308});
     w.strings("names", {"", "water", "a b"});
+    w.array("rows", std::vector<std::uint32_t>{7, 0, 4294967295u});
     const auto original = sampleSet(5);
     w.set(original);
     CheckpointReader r(w.records(), "memory");
@@ -49,6 +50,9 @@ TEST(Checkpoint, RecordsRoundTripBitwise) {
     EXPECT_EQ(r.integer("step"), -1234567890123);
     EXPECT_EQ(r.doubles("list"), (std::vector<double>{1.5, -0.0, 1e308}));
     EXPECT_EQ(r.strings("names"), (std::vector<std::string>{"", "water", "a b"}));
+    EXPECT_NE(messageOf([&] { r.array<double>("rows"); }).find("elements of 4 bytes"),
+              std::string::npos);
+    EXPECT_EQ(r.array<std::uint32_t>("rows"), (std::vector<std::uint32_t>{7, 0, 4294967295u}));
     auto loaded = sampleSet(2); // another count: loading sets it
     r.set(loaded);
     r.finish();
