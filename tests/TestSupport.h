@@ -86,6 +86,32 @@ inline std::string fallingColumn(const std::string& name, const std::string& esc
     return dir;
 }
 
+/// A dry soil column (Drucker-Prager, 300 particles in 2D) collapsing in a tank, 2D or 3D.
+inline std::string soilColumn(const std::string& name, int dimension) {
+    std::string dir = copyTutorial("damBreak2D", name);
+    const bool three = dimension == 3;
+    std::ofstream(dir + "/system/sphSchemes")
+        << "kernel: {type: WendlandC2}\nhdx: 1.5\ncfl: 0.2\ntimeIntegration: {type: "
+        << (three ? "Verlet, eulerEvery: 7" : "Symplectic")
+        << "}\nsoil:\n  artificialViscosity: {type: Monaghan, alpha: 0.1}\n";
+    std::ofstream(dir + "/constant/phaseProperties")
+        << "gravity: " << (three ? "[0, 0, -9.81]" : "[0, -9.81]")
+        << "\nsoil:\n  rho0: 1850\n  law: {type: DruckerPragerNonAssociated, E: 1.5e6, nu: 0.3, "
+           "frictionAngle: 30}\n";
+    std::ofstream(dir + "/constant/geometry")
+        << "dimension: " << dimension << "\nparticleSpacing: " << (three ? 0.008 : 0.004)
+        << "\ndomain: {min: " << (three ? "[-0.03, -0.03, -0.03]" : "[-0.03, -0.03]")
+        << ", max: " << (three ? "[0.35, 0.1, 0.2]" : "[0.35, 0.2]")
+        << "}\nblocks:\n  - {name: column, phase: soil, shape: box, min: "
+        << (three ? "[0, 0, 0], max: [0.1, 0.05, 0.05]" : "[0, 0], max: [0.1, 0.05]")
+        << "}\nwalls:\n  - {name: walls, shape: tank, min: "
+        << (three ? "[0, 0, 0], max: [0.3, 0.05, 0.15], open: [zMax]"
+                  : "[0, 0], max: [0.3, 0.15], open: [yMax]")
+        << "}\n";
+    std::ofstream(dir + "/constant/boundaryConditions") << "walls: {type: dynamic}\n";
+    return dir;
+}
+
 /// Writes `text` to caseDir/file, creating directories.
 inline void writeFile(const std::string& caseDir, const std::string& file,
                       const std::string& text) {

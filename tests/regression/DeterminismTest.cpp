@@ -87,6 +87,10 @@ TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRuns3D) {
     expectOneChecksum(dir, 60);
 }
 
+TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsSoil2D) {
+    expectOneChecksum(test::soilColumn("checksumSoil2D", 2), 100);
+}
+
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical2D) {
     auto dir = test::copyTutorial("damBreak2D", "determinism2D");
     test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");

@@ -75,6 +75,15 @@ TEST(Restart, ResumedSolverIsBitwiseIdentical3DVerlet) {
     expectSameAfterRestart(dir, 11, 30); // not a multiple of eulerEvery: the counter matters
 }
 
+// The soil solver adopts the same machinery: its stress fields and clock continue bit for bit.
+TEST(Restart, ResumedSoilSolverIsBitwiseIdentical2D) {
+    expectSameAfterRestart(test::soilColumn("restartSoil2D", 2), 23, 50);
+}
+
+TEST(Restart, ResumedSoilSolverIsBitwiseIdentical3DVerlet) {
+    expectSameAfterRestart(test::soilColumn("restartSoil3D", 3), 11, 25);
+}
+
 /// The time loop: maxSteps `split`, then `-restart latest` to `total`, against one run to
 /// `total` in another directory: same state, same .pvd, same last .vtp files.
 TEST(Restart, ResumedTimeLoopWritesTheSameSeries) {
