@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace tfsph::test {
@@ -62,6 +63,53 @@ inline void setKey(const std::string& caseDir, const std::string& file, const st
     }
     std::ofstream out(path);
     out << root << "\n";
+}
+
+/// The whole content of a file ("" when it cannot be read).
+inline std::string readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// A 2D column of 200 water particles that falls (g = 1000 m/s^2) through the bottom and the
+/// left face of its domain within some 10 steps: particles leave at most later steps.
+inline std::string fallingColumn(const std::string& name, const std::string& escaped) {
+    std::string dir = copyTutorial("damBreak2D", name);
+    std::ofstream(dir + "/constant/geometry")
+        << "dimension: 2\nparticleSpacing: 0.0057\n"
+           "domain: {min: [-0.01, -0.002], max: [0.2958, 0.25]}\n"
+           "blocks:\n  - {name: column, phase: water, shape: box, min: [0, 0], max: [0.05715, "
+           "0.1143]}\n";
+    std::ofstream(dir + "/constant/boundaryConditions") << "periodic: []\n";
+    setKey(dir, "constant/phaseProperties", "gravity", "[0, -1000]");
+    setKey(dir, "system/controlDict", "diagnosis", "{escapedParticles: " + escaped + "}");
+    return dir;
+}
+
+/// A dry soil column (Drucker-Prager, 300 particles in 2D) collapsing in a tank, 2D or 3D.
+inline std::string soilColumn(const std::string& name, int dimension) {
+    std::string dir = copyTutorial("damBreak2D", name);
+    const bool three = dimension == 3;
+    std::ofstream(dir + "/system/sphSchemes")
+        << "kernel: {type: WendlandC2}\nhdx: 1.5\ncfl: 0.2\ntimeIntegration: {type: "
+        << (three ? "Verlet, eulerEvery: 7" : "Symplectic")
+        << "}\nsoil:\n  artificialViscosity: {type: Monaghan, alpha: 0.1}\n";
+    std::ofstream(dir + "/constant/phaseProperties")
+        << "gravity: " << (three ? "[0, 0, -9.81]" : "[0, -9.81]")
+        << "\nsoil:\n  rho0: 1850\n  law: {type: DruckerPragerNonAssociated, E: 1.5e6, nu: 0.3, "
+           "frictionAngle: 30}\n";
+    std::ofstream(dir + "/constant/geometry")
+        << "dimension: " << dimension << "\nparticleSpacing: " << (three ? 0.008 : 0.004)
+        << "\ndomain: {min: " << (three ? "[-0.03, -0.03, -0.03]" : "[-0.03, -0.03]")
+        << ", max: " << (three ? "[0.35, 0.1, 0.2]" : "[0.35, 0.2]")
+        << "}\nblocks:\n  - {name: column, phase: soil, shape: box, min: "
+        << (three ? "[0, 0, 0], max: [0.1, 0.05, 0.05]" : "[0, 0], max: [0.1, 0.05]")
+        << "}\nwalls:\n  - {name: walls, shape: tank, min: "
+        << (three ? "[0, 0, 0], max: [0.3, 0.05, 0.15], open: [zMax]"
+                  : "[0, 0], max: [0.3, 0.15], open: [yMax]")
+        << "}\n";
+    std::ofstream(dir + "/constant/boundaryConditions") << "walls: {type: dynamic}\n";
+    return dir;
 }
 
 /// Writes `text` to caseDir/file, creating directories.

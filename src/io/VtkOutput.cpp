@@ -1,5 +1,6 @@
 #include "io/VtkOutput.h"
 
+#include "core/Checkpoint.h"
 #include "core/Error.h"
 
 #include <vtkCellArray.h>
@@ -128,9 +129,7 @@ template void writeVtp<3>(const std::string&, const ParticleSet<3>&,
                           const std::vector<TensorOutput>&);
 
 PvdCollection::PvdCollection(std::string dir, std::string caseName)
-    : dir_(std::move(dir)), caseName_(std::move(caseName)) {
-    fs::create_directories(dir_);
-}
+    : dir_(std::move(dir)), caseName_(std::move(caseName)) {}
 
 std::string PvdCollection::pvdPath() const {
     return (fs::path(dir_) / (caseName_ + ".pvd")).string();
@@ -143,6 +142,32 @@ void PvdCollection::add(double time,
     write();
 }
 
+void PvdCollection::saveState(CheckpointWriter& out) const {
+    std::vector<double> times, parts;
+    std::vector<std::string> names, files;
+    for (const auto& e : entries_) {
+        times.push_back(e.time);
+        parts.push_back(e.part);
+        names.push_back(e.name);
+        files.push_back(e.file);
+    }
+    out.doubles("pvd.time", times);
+    out.doubles("pvd.part", parts);
+    out.strings("pvd.name", names);
+    out.strings("pvd.file", files);
+}
+
+void PvdCollection::loadState(CheckpointReader& in) {
+    const auto times = in.doubles("pvd.time"), parts = in.doubles("pvd.part");
+    const auto names = in.strings("pvd.name"), files = in.strings("pvd.file");
+    if (parts.size() != times.size() || names.size() != times.size() ||
+        files.size() != times.size())
+        inputError("{}: the checkpoint's list of VTK files is inconsistent", in.origin());
+    entries_.clear();
+    for (std::size_t k = 0; k < times.size(); ++k)
+        entries_.push_back({times[k], static_cast<int>(parts[k]), names[k], files[k]});
+}
+
 void PvdCollection::write() const {
     std::string text = "<?xml version=\"1.0\"?>\n"
                        "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
@@ -152,6 +177,7 @@ void PvdCollection::write() const {
             fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"{}\" name=\"{}\" file=\"{}\"/>\n",
                         e.time, e.part, e.name, e.file);
     text += "  </Collection>\n</VTKFile>\n";
+    fs::create_directories(dir_); // at the first write: a refused case leaves no VTK/
     writeFileAtomically(pvdPath(), text);
 }
 

@@ -11,6 +11,9 @@
 
 namespace tfsph {
 
+class CheckpointReader;
+class CheckpointWriter;
+
 /// A tensor point array assembled from scalar fields: the nine components row by row, each a
 /// field name or "" for a zero component.
 struct TensorOutput {
@@ -35,6 +38,9 @@ public:
     void add(double time, const std::vector<std::pair<std::string, std::string>>& blocks);
     const std::string& dir() const { return dir_; }
     std::string pvdPath() const;
+    /// The entries so far, for a checkpoint: a resumed run lists the same files.
+    void saveState(CheckpointWriter& out) const;
+    void loadState(CheckpointReader& in);
 
 private:
     struct Entry {

@@ -1,5 +1,6 @@
 #include "solvers/SoilSolver.h"
 
+#include "core/Checkpoint.h"
 #include "core/Defaults.h"
 #include "core/Log.h"
 #include "core/Registry.h"
@@ -42,7 +43,7 @@ template <int D> Tensor3 SoilSolver<D>::stress(const ParticleSet<D>& set, std::s
     return loadTensor<D>(stressColumns<D>(set), i);
 }
 
-template <int D> SoilSolver<D>::SoilSolver(const Case& c) {
+template <int D> SoilSolver<D>::SoilSolver(const Case& c) : checks_(c.controlDict()) {
     readPhase(c.phaseProperties());
     readSchemes(c.sphSchemes());
     buildParticles(c.geometry(), c.boundaryConditions());
@@ -419,6 +420,7 @@ template <int D> bool SoilSolver<D>::damping() const {
 
 template <int D> void SoilSolver<D>::stateChanged() {
     for (auto& xi : soil_.position()) grid_.wrap(xi);
+    if (checks_.removeEscaped) removeEscaped(soil_, "phase", grid_);
     checkParticles();
     const auto comp = stressColumns<D>(soil_);
     auto& plastic = soil_.scalar(kPlasticStrain);
@@ -439,28 +441,9 @@ template <int D> void SoilSolver<D>::stateChanged() {
 }
 
 template <int D> void SoilSolver<D>::checkParticles() const {
-    for (const auto* set : {&soil_}) {
-        const auto& x = set->position();
-        const auto& v = set->vector("velocity");
-        const auto& rho = set->scalar("density");
-        const auto n = static_cast<std::ptrdiff_t>(x.size());
-        std::ptrdiff_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
-            bool ok = std::isfinite(rho[i]) && rho[i] > 0 && v[i].allFinite() && x[i].allFinite();
-            for (int d = 0; d < D; ++d)
-                ok = ok &&
-                     (grid_.periodic(d) || (x[i][d] >= grid_.lo()[d] && x[i][d] <= grid_.hi()[d]));
-            if (!ok) bad = std::min(bad, i);
-        }
-        if (bad == n) continue;
-        const bool finite = std::isfinite(rho[bad]) && x[bad].allFinite() && v[bad].allFinite();
-        runError("particle id {} of phase '{}' at ({:.6g}) with density {:.6g} {}", set->id()[bad],
-                 set->name(), fmt::join(x[bad].data(), x[bad].data() + D, ", "), rho[bad],
-                 finite ? "left the domain (constant/geometry: domain)"
-                        : "is not finite: the run is unstable (reduce cfl in system/sphSchemes or "
-                          "check the case)");
-    }
+    const double minDensity = checks_.minDensityRatio * rho0_;
+    checkSet(soil_, "phase", grid_, minDensity);
+    for (const auto& w : walls_) checkSet(w, "wall set", grid_, minDensity);
 }
 
 template <int D> double SoilSolver<D>::advance(double dtMax) {
@@ -552,6 +535,33 @@ template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
     if (gravity_.norm() > 0) terms.push_back("gravity");
     out.push_back(fmt::format("  active terms: {}", fmt::join(terms, ", ")));
     return out;
+}
+
+// The sets hold the stress and every integrator copy as fields; the rest of the state that
+// outlives a step is the clock (damping ends at dampingEndTime), the last step (the
+// constitutive rates use it) and the once-only warning's counter.
+template <int D> void SoilSolver<D>::saveState(CheckpointWriter& out) const {
+    out.set(soil_);
+    for (const auto& w : walls_) out.set(w);
+    out.integer("SoilSolver.nextId", nextId_);
+    out.scalar("SoilSolver.time", time_);
+    out.scalar("SoilSolver.lastDt", lastDt_);
+    out.integer("SoilSolver.reducedSteps", reducedSteps_);
+    integrator_->saveState(out);
+}
+
+template <int D> void SoilSolver<D>::loadState(CheckpointReader& in) {
+    in.set(soil_);
+    for (auto& w : walls_) in.set(w);
+    nextId_ = in.integer("SoilSolver.nextId");
+    time_ = in.scalar("SoilSolver.time");
+    lastDt_ = in.scalar("SoilSolver.lastDt");
+    reducedSteps_ = in.integer("SoilSolver.reducedSteps");
+    integrator_->loadState(in);
+}
+
+template <int D> std::string SoilSolver<D>::timeStepLimit() const {
+    return largestMagnitude(soil_, "acceleration", "phase");
 }
 
 template class SoilSolver<2>;

@@ -16,6 +16,7 @@
 #include "models/soil/ArtificialStress.h"
 #include "models/soil/SoilLaw.h"
 #include "models/viscosity/ArtificialViscosity.h"
+#include "solvers/ParticleChecks.h"
 #include "solvers/Solver.h"
 
 #include <array>
@@ -70,6 +71,9 @@ public:
     std::vector<std::string> describe() const override;
     double estimatedTimeStep() const override;
     int rateEvaluationsPerStep() const override { return integrator_->rateEvaluationsPerStep(); }
+    void saveState(CheckpointWriter& out) const override;
+    void loadState(CheckpointReader& in) override;
+    std::string timeStepLimit() const override;
 
     std::vector<IntegratedSet<D>> integratedSets() override;
     void computeRates() override;
@@ -109,6 +113,7 @@ private:
     bool damping() const;
     void reportReducedStep(double dt, double dtMax);
 
+    ParticleChecks checks_;
     std::unique_ptr<Kernel> kernelModel_;
     std::string kernelName_, integratorName_, lawName_, dilatancyName_, avName_, stressName_,
         stressDiffusionName_;
