@@ -13,7 +13,8 @@ target_include_directories(tfsph PUBLIC
 target_link_libraries(tfsph
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp fmt::fmt ${CMAKE_DL_LIBS}
   PRIVATE ${VTK_LIBRARIES})
-target_compile_options(tfsph PRIVATE ${TFSPH_WARNINGS})
+# -fno-math-errno: sqrt never sets errno, so the pair loops get a bare sqrt instruction.
+target_compile_options(tfsph PRIVATE ${TFSPH_WARNINGS} -fno-math-errno)
 if(TFSPH_NATIVE)
   target_compile_options(tfsph PUBLIC -march=native)
 endif()

@@ -68,41 +68,58 @@ private:
 
 template <int D> class CellList {
 public:
-    /// Sorts `set` by cell (reordering all its fields) and records where each cell starts.
+    /// Sorts `set` by cell (reordering all its fields) and records where each cell starts. A
+    /// set already in cell order (fixed walls after their first sort) is left as it is.
     void build(const Grid<D>& grid, ParticleSet<D>& set) {
         grid_ = &grid;
         const auto& x = set.position();
         const std::size_t n = x.size();
         cellOfParticle_.resize(n);
         start_.assign(grid.cells() + 1, 0);
+        bool sorted = true;
         for (std::size_t i = 0; i < n; ++i) {
             cellOfParticle_[i] = grid.cellOf(x[i]);
             ++start_[cellOfParticle_[i] + 1];
+            sorted = sorted && (i == 0 || cellOfParticle_[i] >= cellOfParticle_[i - 1]);
         }
         for (std::size_t c = 0; c < grid.cells(); ++c) start_[c + 1] += start_[c];
-        std::vector<std::size_t> next(start_.begin(), start_.end() - 1), order(n);
-        for (std::size_t i = 0; i < n; ++i) order[next[cellOfParticle_[i]]++] = i;
-        set.gather(order);
+        if (sorted) return;
+        next_.assign(start_.begin(), start_.end() - 1);
+        order_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) order_[next_[cellOfParticle_[i]]++] = i;
+        set.gather(order_);
     }
 
     /// Calls f(j, xi - xj, |xi - xj|^2) for every particle j of the set within the 3^D cells
     /// around `xi` (periodic images included); the caller tests the support radius.
     template <class F> void forCandidates(const Vec<D>& xi, const Vec<D>* xj, F&& f) const {
+        forRanges(xi, [&](std::size_t b, std::size_t e, const Vec<D>& shift) {
+            for (std::size_t j = b; j < e; ++j) {
+                Vec<D> dx = xi - (xj[j] + shift);
+                f(j, dx, dx.squaredNorm());
+            }
+        });
+    }
+
+    /// Calls f(b, e, shift) for each contiguous range [b, e) of particles in the 3^D cells
+    /// around `xi`: the candidates are x_j + shift (shift nonzero for periodic images). The
+    /// fast pair loops run a vectorised loop over each range.
+    template <class F> void forRanges(const Vec<D>& xi, F&& f) const {
         const Grid<D>& g = *grid_;
         std::array<int, D> c;
         for (int d = 0; d < D; ++d) c[d] = g.cellCoord(xi[d], d);
         if constexpr (D == 2) {
-            for (int oy = -1; oy <= 1; ++oy) visitRow(g, xi, xj, c, {0, oy}, f);
+            for (int oy = -1; oy <= 1; ++oy) visitRow(g, c, {0, oy}, f);
         } else {
             for (int oz = -1; oz <= 1; ++oz)
-                for (int oy = -1; oy <= 1; ++oy) visitRow(g, xi, xj, c, {0, oy, oz}, f);
+                for (int oy = -1; oy <= 1; ++oy) visitRow(g, c, {0, oy, oz}, f);
         }
     }
 
 private:
     template <class F>
-    void visitRow(const Grid<D>& g, const Vec<D>& xi, const Vec<D>* xj, const std::array<int, D>& c,
-                  std::array<int, D> off, F& f) const {
+    void visitRow(const Grid<D>& g, const std::array<int, D>& c, std::array<int, D> off,
+                  F& f) const {
         Vec<D> shift = Vec<D>::Zero();
         std::size_t rowBase = 0, stride = g.count(0);
         for (int d = 1; d < D; ++d) {
@@ -117,7 +134,7 @@ private:
         }
         if (!g.periodic(0)) {
             int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, g.count(0) - 1);
-            visitRange(xi, xj, start_[rowBase + x0], start_[rowBase + x1 + 1], shift, f);
+            f(start_[rowBase + x0], start_[rowBase + x1 + 1], shift);
             return;
         }
         for (int ox = -1; ox <= 1; ++ox) {
@@ -127,22 +144,13 @@ private:
                 cx += g.count(0), s[0] = -g.length(0);
             else if (cx >= g.count(0))
                 cx -= g.count(0), s[0] = g.length(0);
-            visitRange(xi, xj, start_[rowBase + cx], start_[rowBase + cx + 1], s, f);
-        }
-    }
-
-    template <class F>
-    static void visitRange(const Vec<D>& xi, const Vec<D>* xj, std::size_t b, std::size_t e,
-                           const Vec<D>& shift, F& f) {
-        for (std::size_t j = b; j < e; ++j) {
-            Vec<D> dx = xi - (xj[j] + shift);
-            f(j, dx, dx.squaredNorm());
+            f(start_[rowBase + cx], start_[rowBase + cx + 1], s);
         }
     }
 
     const Grid<D>* grid_ = nullptr;
     std::vector<std::size_t> start_;
-    std::vector<std::size_t> cellOfParticle_;
+    std::vector<std::size_t> cellOfParticle_, next_, order_;
 };
 
 } // namespace tfsph

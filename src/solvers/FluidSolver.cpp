@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <limits>
 
+#include <omp.h>
+
 namespace tfsph {
 
 template <int D> FluidSolver<D>::FluidSolver(const Case& c) {
@@ -224,9 +226,20 @@ template <int D> std::vector<IntegratedSet<D>> FluidSolver<D>::integratedSets() 
 }
 
 template <int D> void FluidSolver<D>::computeRates() {
-    fluidCells_.build(grid_, fluid_);
-    for (std::size_t w = 0; w < walls_.size(); ++w) wallCells_[w].build(grid_, walls_[w]);
-    for (std::size_t w = 0; w < walls_.size(); ++w) wallRates(w);
+    {
+        ScopedPhase t(times_, Phase::neighbours);
+        if (neighbourListsStale()) buildNeighbourLists();
+        copyPairFields(fluid_, nullptr, fluidPair_);
+    }
+    {
+        ScopedPhase t(times_, Phase::wallLoop);
+        wallPair_.resize(walls_.size());
+        for (std::size_t w = 0; w < walls_.size(); ++w) {
+            wallRates(w);
+            copyPairFields(walls_[w], "noSlipVelocity", wallPair_[w]);
+        }
+    }
+    ScopedPhase t(times_, Phase::fluidLoop);
     const bool av = av_.active(), lam = nu_ > 0, diff = diffusion_.active();
     if (av && lam && diff)
         fluidRates<true, true, true>();
@@ -246,90 +259,135 @@ template <int D> void FluidSolver<D>::computeRates() {
         fluidRates<false, false, false>();
 }
 
-template <int D> template <bool AV, bool LAM, bool DIFF> void FluidSolver<D>::fluidRates() {
+/// Skin of the neighbour lists, as a fraction of the kernel support: lists of (1.1)^D more
+/// entries, rebuilt every ~10 steps at the CFL limit (a particle moves < 0.2 % of the support
+/// per step at cfl 0.2 and c0 = 10 |v|max).
+constexpr double kSkinFraction = 0.1;
+
+template <int D> bool FluidSolver<D>::neighbourListsStale() const {
     const auto& x = fluid_.position();
-    const auto& v = fluid_.vector("velocity");
-    const auto& rho = fluid_.scalar("density");
-    const auto& p = fluid_.scalar("pressure");
-    const auto& c = fluid_.scalar("soundSpeed");
-    const auto& m = fluid_.scalar("mass");
-    auto& acc = fluid_.vector("acceleration");
-    auto& drho = fluid_.scalar("densityRate");
-    const double h = kernel_.h(), eta2 = 0.01 * h * h, R2 = kernel_.radius2();
-    const double alpha = av_.alpha, beta = av_.beta, nu = nu_;
-    const double dcoef = diffusion_.delta * h * eos_->c0();
-    const double hydro =
-        diffusion_.hydrostaticCorrection ? eos_->rho0() / (eos_->c0() * eos_->c0()) : 0.0;
-    const Vec<D> g = gravity_;
-    maxMu_.resize(x.size());
-    const auto walls = wallViews(); // field pointers looked up once, not per particle
+    if (xAtBuild_.size() != x.size() || wallLists_.size() != walls_.size()) return true;
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        if (wallLists_[w].queries() != walls_[w].size()) return true;
+    double moved2 = 0.0;
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+        moved2 = std::max(moved2, (x[i] - xAtBuild_[i]).squaredNorm());
+    // A fluid pair's distance changes by at most twice the largest displacement.
+    const double skin = kSkinFraction * kernel_.supportRadius();
+    return 4.0 * moved2 >= skin * skin;
+}
+
+template <int D> void FluidSolver<D>::buildNeighbourLists() {
+    fluidCells_.build(grid_, fluid_);
+    for (std::size_t w = 0; w < walls_.size(); ++w) wallCells_[w].build(grid_, walls_[w]);
+    const auto& x = fluid_.position();
+    xAtBuild_ = x;
+    const double radius = (1.0 + kSkinFraction) * kernel_.supportRadius(), r2 = radius * radius;
+    auto fluidAt = [&](std::size_t i) -> const Vec<D>& { return x[i]; };
+    fluidList_.build<D>(x.size(), fluidAt, fluidCells_, x.data(), r2);
+    fluidWallLists_.resize(walls_.size());
+    wallLists_.resize(walls_.size());
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        const auto& wx = walls_[w].position();
+        fluidWallLists_[w].build<D>(x.size(), fluidAt, wallCells_[w], wx.data(), r2);
+        wallLists_[w].build<D>(
+            wx.size(), [&](std::size_t i) -> const Vec<D>& { return wx[i]; }, fluidCells_, x.data(),
+            r2);
+    }
+    ++listBuilds_;
+}
+
+template <int D>
+void FluidSolver<D>::copyPairFields(const ParticleSet<D>& set, const char* lamVelocity,
+                                    PairFields<D>& out) {
+    const auto& x = set.position();
+    const auto& v = set.vector("velocity");
+    const Vec<D>* lam = lamVelocity ? set.vector(lamVelocity).data() : nullptr;
+    const auto& rho = set.scalar("density");
+    const auto& p = set.scalar("pressure");
+    const auto& c = set.scalar("soundSpeed");
+    const auto& m = set.scalar("mass");
+    const double rho0 = eos_->rho0();
+    out.resize(x.size(), lam != nullptr);
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+        out.set(i, x[i], v[i], lam ? lam + i : nullptr, rho[i], rho0, p[i], c[i], m[i]);
+}
+
+template <int D> PairConstants<D> FluidSolver<D>::pairConstants() const {
+    const double h = kernel_.h(), c0 = eos_->c0();
+    const double hydro = diffusion_.hydrostaticCorrection ? eos_->rho0() / (c0 * c0) : 0.0;
+    PairConstants<D> k{kernel_.floatSamples(),
+                       kernel_.radius2(),
+                       static_cast<float>(h),
+                       static_cast<float>(0.01 * h * h),
+                       static_cast<float>(av_.alpha),
+                       static_cast<float>(av_.beta),
+                       static_cast<float>(nu_),
+                       static_cast<float>(2.0 * diffusion_.delta * h * c0),
+                       {},
+                       {},
+                       {}};
+    for (int d = 0; d < D; ++d) {
+        k.hydro[d] = static_cast<float>(-hydro * gravity_[d]);
+        k.period[d] = grid_.periodic(d) ? grid_.length(d) : 0.0;
+        k.half[d] =
+            grid_.periodic(d) ? 0.5 * grid_.length(d) : std::numeric_limits<double>::infinity();
+    }
+    return k;
+}
+
+template <int D> template <bool AV, bool LAM, bool DIFF> void FluidSolver<D>::fluidRates() {
+    auto& acc = fluid_.vector("acceleration");
+    auto& drho = fluid_.scalar("densityRate");
+    const PairConstants<D> k = pairConstants();
+    maxMu_.resize(acc.size());
+    const auto n = static_cast<std::ptrdiff_t>(acc.size());
+#pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        Vec<D> ai = Vec<D>::Zero();
-        double di = 0.0, mui = 0.0;
-        const Vec<D> xi = x[i], vi = v[i];
-        const double rhoi = rho[i], ci = c[i], pi = p[i] / (rhoi * rhoi);
-        fluidCells_.forCandidates(xi, x.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
-            if (r2 >= R2 || static_cast<std::ptrdiff_t>(j) == i) return;
-            double w, F;
-            kernel_.eval(r2, w, F);
-            const Vec<D> vij = vi - v[j];
-            const double vr = vij.dot(dxv), mj = m[j], rhoj = rho[j];
-            di += mj * vr * F; // continuity, Eq. (18) family: drho_i = sum m_j v_ij . grad W
-            double coef = pi + p[j] / (rhoj * rhoj);
-            const double mu = h * vr / (r2 + eta2);
-            mui = std::max(mui, std::abs(mu));
-            if constexpr (AV)
-                if (vr < 0)
-                    coef +=
-                        (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
-            ai -= (mj * coef * F) * dxv;
-            // Morris et al. (1997) laminar term; x.gradW / r^2 = F is finite at r = 0, so the
-            // usual 0.01 h^2 regulariser (a 2 % bias at h/dx = 1.5) is not needed.
-            if constexpr (LAM) ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * F) * vij;
-            if constexpr (DIFF) {
-                const double rhoH = -hydro * g.dot(dxv);
-                di -= dcoef * 2.0 * ((rhoj - rhoi) - rhoH) * F * mj / rhoj;
-            }
-        });
-        for (const auto& wall : walls) {
-            const bool avWall = AV && av_.walls, lamWall = LAM && wall.noSlip;
-            wall.cells->forCandidates(xi, wall.x, [&](std::size_t j, const Vec<D>& dxv, double r2) {
-                if (r2 >= R2) return;
-                double wk, F;
-                kernel_.eval(r2, wk, F);
-                const Vec<D> vij = vi - wall.v[j];
-                const double vr = vij.dot(dxv), mj = wall.m[j], rhoj = wall.rho[j];
-                di += mj * vr * F;
-                double coef = pi + wall.p[j] / (rhoj * rhoj);
-                const double mu = h * vr / (r2 + eta2);
-                mui = std::max(mui, std::abs(mu));
-                if (avWall && vr < 0)
-                    coef += (-alpha * 0.5 * (ci + wall.c[j]) * mu + beta * mu * mu) /
-                            (0.5 * (rhoi + rhoj));
-                ai -= (mj * coef * F) * dxv;
-                if (lamWall)
-                    ai += (mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * F) *
-                          Vec<D>(vi - wall.vNoSlip[j]);
-            });
-        }
-        acc[i] = ai + g;
-        drho[i] = di;
-        maxMu_[i] = mui;
+        FluidSums<D> sums;
+        fluidParticleRates<AV, LAM, DIFF>(i, k, sums);
+        for (int d = 0; d < D; ++d) acc[i][d] = sums.a[d] + gravity_[d];
+        drho[i] = sums.drho;
+        maxMu_[i] = sums.mu;
     }
 }
 
-template <int D> std::vector<typename FluidSolver<D>::WallView> FluidSolver<D>::wallViews() const {
-    std::vector<WallView> out;
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-        const auto& set = walls_[w];
-        out.push_back({&wallCells_[w], set.position().data(), set.vector("velocity").data(),
-                       set.vector("noSlipVelocity").data(), set.scalar("density").data(),
-                       set.scalar("pressure").data(), set.scalar("soundSpeed").data(),
-                       set.scalar("mass").data(), wallInteraction_[w].noSlip});
-    }
-    return out;
+/// Calls f(std::integral_constant<bool, a>, std::integral_constant<bool, b>): picks one of
+/// four instantiations at run time, once per particle and wall set, never per pair.
+template <class F> static void dispatch2(bool a, bool b, F&& f) {
+    using T = std::true_type;
+    using U = std::false_type;
+    if (a && b)
+        f(T{}, T{});
+    else if (a)
+        f(T{}, U{});
+    else if (b)
+        f(U{}, T{});
+    else
+        f(U{}, U{});
+}
+
+template <int D>
+template <bool AV, bool LAM, bool DIFF>
+void FluidSolver<D>::fluidParticleRates(std::size_t i, const PairConstants<D>& k,
+                                        FluidSums<D>& sums) const {
+    const auto& f = fluidPair_;
+    PairParticle<D> pi;
+    for (int d = 0; d < D; ++d) pi.x[d] = f.x[d][i], pi.v[d] = f.v[d][i];
+    pi.rho = f.rho[i], pi.drho = f.drho[i], pi.pr = f.pr[i], pi.c = f.c[i];
+    fluidNeighbours<D, AV, LAM, DIFF>(pi, f, fluidList_.begin(i), fluidList_.size(i), k, sums);
+    // Wall neighbours: no diffusion; artificial viscosity if it acts on walls; the laminar
+    // term against the no-slip velocity (E8), or none (free slip).
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        dispatch2(AV && av_.walls, LAM && wallInteraction_[w].noSlip, [&](auto avw, auto lamw) {
+            const auto& list = fluidWallLists_[w];
+            fluidNeighbours<D, decltype(avw)::value, decltype(lamw)::value, false>(
+                pi, wallPair_[w], list.begin(i), list.size(i), k, sums);
+        });
 }
 
 template <int D> void FluidSolver<D>::wallRates(std::size_t w) {
@@ -338,28 +396,22 @@ template <int D> void FluidSolver<D>::wallRates(std::size_t w) {
     const auto& v = set.vector("velocity");
     auto& drho = set.scalar("densityRate");
     auto& vNoSlip = set.vector("noSlipVelocity");
-    const auto& fx = fluid_.position();
-    const auto& fv = fluid_.vector("velocity");
-    const auto& fm = fluid_.scalar("mass");
-    const double R2 = kernel_.radius2();
+    const PairConstants<D> k = pairConstants();
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        double di = 0.0, wsum = 0.0;
-        Vec<D> vsum = Vec<D>::Zero();
-        const Vec<D> xi = x[i], vi = v[i];
-        fluidCells_.forCandidates(xi, fx.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
-            if (r2 >= R2) return;
-            double wk, F;
-            kernel_.eval(r2, wk, F);
-            di += fm[j] * (vi - fv[j]).dot(dxv) * F;
-            wsum += wk;
-            vsum += wk * fv[j];
-        });
-        drho[i] = di;
+        std::array<double, D> xi;
+        std::array<float, D> vi;
+        for (int d = 0; d < D; ++d) xi[d] = x[i][d], vi[d] = static_cast<float>(v[i][d]);
+        WallSums<D> sums;
+        wallNeighbours<D>(xi, vi, fluidPair_, wallLists_[w].begin(i), wallLists_[w].size(i), k,
+                          sums);
+        drho[i] = sums.drho;
         // No-slip wall velocity of Adami, Hu & Adams (2012): the wall value mirrors the
         // Shepard-averaged fluid velocity about the wall's own, so v = v_wall at the interface.
-        vNoSlip[i] = wsum > 0 ? Vec<D>(2.0 * vi - vsum / wsum) : vi;
+        Vec<D> vsum;
+        for (int d = 0; d < D; ++d) vsum[d] = sums.vw[d];
+        vNoSlip[i] = sums.w > 0 ? Vec<D>(2.0 * v[i] - vsum / sums.w) : v[i];
     }
 }
 
@@ -395,13 +447,24 @@ template <int D> void FluidSolver<D>::stateChanged() {
     for (std::size_t w = 0; w < walls_.size(); ++w)
         if (wallInteraction_[w].clampDensity)
             for (auto& r : walls_[w].scalar("density")) r = std::max(r, eos_->rho0());
-    for (auto* set : std::vector<ParticleSet<D>*>{&fluid_}) {
-        eos_->evaluate(set->scalar("density").data(), set->scalar("pressure").data(),
-                       set->scalar("soundSpeed").data(), set->size());
+    evaluateEos(fluid_);
+    for (auto& w : walls_) evaluateEos(w);
+}
+
+/// The EOS over one set, a contiguous chunk per thread (the EOS is per particle, so the result
+/// does not depend on the thread count).
+template <int D> void FluidSolver<D>::evaluateEos(ParticleSet<D>& set) const {
+    const double* rho = set.scalar("density").data();
+    double* p = set.scalar("pressure").data();
+    double* c = set.scalar("soundSpeed").data();
+    const std::size_t n = set.size();
+#pragma omp parallel
+    {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t b = n * t / nt, e = n * (t + 1) / nt;
+        eos_->evaluate(rho + b, p + b, c + b, e - b);
     }
-    for (auto& w : walls_)
-        eos_->evaluate(w.scalar("density").data(), w.scalar("pressure").data(),
-                       w.scalar("soundSpeed").data(), w.size());
 }
 
 template <int D> void FluidSolver<D>::checkParticles() const {
@@ -435,10 +498,27 @@ template <int D> void FluidSolver<D>::checkSet(const ParticleSet<D>& set, const 
 }
 
 template <int D> double FluidSolver<D>::advance(double dtMax) {
-    return integrator_->advance(*this, dtMax);
+    const auto start = PhaseTimes::Clock::now();
+    auto rates = [&] {
+        return times_.seconds(Phase::neighbours) + times_.seconds(Phase::wallLoop) +
+               times_.seconds(Phase::fluidLoop);
+    };
+    const double ratesBefore = rates();
+    const double dt = integrator_->advance(*this, dtMax);
+    // Integration = the step minus its rate evaluations (updates, EOS, checks).
+    times_.add(Phase::integration,
+               std::chrono::duration<double>(PhaseTimes::Clock::now() - start).count() -
+                   (rates() - ratesBefore));
+    ++steps_;
+    return dt;
+}
+
+template <int D> FluidSolver<D>::~FluidSolver() {
+    times_.writeIfRequested(phaseName_.c_str(), particleCount(), steps_);
 }
 
 template <int D> void FluidSolver<D>::write(PvdCollection& pvd, double time, int index) const {
+    ScopedPhase timer(times_, Phase::output);
     namespace fs = std::filesystem;
     std::vector<std::pair<std::string, std::string>> blocks;
     auto one = [&](const ParticleSet<D>& set, const std::vector<std::string>& scalars,

@@ -13,6 +13,8 @@
 #include "models/integrators/Integrator.h"
 #include "models/kernels/KernelTable.h"
 #include "models/viscosity/ArtificialViscosity.h"
+#include "solvers/PairLoop.h"
+#include "solvers/PhaseTimes.h"
 #include "solvers/Solver.h"
 
 namespace tfsph {
@@ -20,6 +22,7 @@ namespace tfsph {
 template <int D> class FluidSolver final : public Solver, public IntegrationSystem<D> {
 public:
     explicit FluidSolver(const Case& c);
+    ~FluidSolver() override;
 
     double advance(double dtMax) override;
     void write(PvdCollection& pvd, double time, int index) const override;
@@ -38,6 +41,8 @@ public:
     const ParticleSet<D>& fluid() const { return fluid_; }
     std::vector<ParticleSet<D>>& walls() { return walls_; }
     const Grid<D>& grid() const { return grid_; }
+    /// Time spent in each phase so far (neighbour search, pair loops, integration, output).
+    const PhaseTimes& phaseTimes() const { return times_; }
     double h() const { return kernel_.h(); }
     double dx() const { return dx_; }
 
@@ -55,16 +60,15 @@ private:
     void buildWalls(const Dictionary& geometry, const Dictionary& bcs, const ShapeContext& ctx);
     void initialiseDensityAndMass(const std::vector<FluidBlock>& blocks);
     void addFields(ParticleSet<D>& set);
-    /// The fields of one wall set that the fluid pair loop reads.
-    struct WallView {
-        const CellList<D>* cells;
-        const Vec<D>*x, *v, *vNoSlip;
-        const double *rho, *p, *c, *m;
-        bool noSlip;
-    };
-    std::vector<WallView> wallViews() const;
+    bool neighbourListsStale() const;
+    void buildNeighbourLists();
+    void copyPairFields(const ParticleSet<D>& set, const char* lamVelocity, PairFields<D>& out);
+    PairConstants<D> pairConstants() const;
     template <bool AV, bool LAM, bool DIFF> void fluidRates();
+    template <bool AV, bool LAM, bool DIFF>
+    void fluidParticleRates(std::size_t i, const PairConstants<D>& k, FluidSums<D>& sums) const;
     void wallRates(std::size_t w);
+    void evaluateEos(ParticleSet<D>& set) const;
     void checkParticles() const;
     void checkSet(const ParticleSet<D>& set, const char* kind) const;
     void checkOverlap();
@@ -93,6 +97,14 @@ private:
     std::vector<CellList<D>> wallCells_;
     Index nextId_ = 0;
     std::vector<double> maxMu_; ///< per fluid particle: max |h v.x/(r^2+eta^2)|, for the CFL
+    NeighbourList fluidList_;   ///< fluid-fluid pairs within support + skin
+    std::vector<NeighbourList> fluidWallLists_, wallLists_; ///< fluid-wall, wall-fluid pairs
+    std::vector<Vec<D>> xAtBuild_; ///< fluid positions when the lists were built
+    long listBuilds_ = 0;
+    PairFields<D> fluidPair_; ///< the pair loops' copies, refreshed at every rate evaluation
+    std::vector<PairFields<D>> wallPair_;
+    mutable PhaseTimes times_;
+    long steps_ = 0;
 };
 
 } // namespace tfsph

@@ -30,9 +30,22 @@ public:
         f = e[1] + t * (e[3] - e[1]);
     }
 
+    /// Single-precision samples for the pair loops (half the cache of the double table):
+    /// u = r scale, k = min(floor(u), last), value = s[k] + (u - k)(s[k+1] - s[k]).
+    struct FloatSamples {
+        const float *w, *f;
+        float scale;
+        int last;
+    };
+    FloatSamples floatSamples() const {
+        return {wFloat_.data(), fFloat_.data(), static_cast<float>(scale_), samples_};
+    }
+
 private:
-    std::vector<double> table_; ///< interleaved (W, F) at q_k, k = 0..samples+1
+    std::vector<double> table_;          ///< interleaved (W, F) at q_k, k = 0..samples+1
+    std::vector<float> wFloat_, fFloat_; ///< W and F at q_k, k = 0..samples+1
     double h_ = 0, radius_ = 0, radius2_ = 0, scale_ = 0;
+    int samples_ = 0;
 };
 
 } // namespace tfsph
