@@ -44,6 +44,7 @@ public:
     int count(int d) const { return n_[d]; }
     bool periodic(int d) const { return periodic_[d]; }
     double length(int d) const { return length_[d]; }
+    double cellSize(int d) const { return cell_[d]; }
     const Vec<D>& lo() const { return lo_; }
     const Vec<D>& hi() const { return hi_; }
 

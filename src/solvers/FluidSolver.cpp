@@ -76,6 +76,11 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
     checkOverlap();
 }
 
+/// Skin of the neighbour lists, as a fraction of the kernel support: lists of (1.1)^D more
+/// entries, rebuilt every ~10 steps at the CFL limit (a particle moves < 0.2 % of the support
+/// per step at cfl 0.2 and c0 = 10 |v|max).
+constexpr double kSkinFraction = 0.1;
+
 template <int D> void FluidSolver<D>::buildGrid(const Dictionary& domain, const Dictionary& bcs) {
     std::array<bool, D> periodic{};
     const std::vector<std::string> axes = {"x", "y", "z"};
@@ -86,8 +91,20 @@ template <int D> void FluidSolver<D>::buildGrid(const Dictionary& domain, const 
                      fmt::format("unknown axis '{}'; allowed: x, y{}", a, D == 3 ? ", z" : ""));
         periodic[it - axes.begin()] = true;
     }
-    grid_ = Grid<D>(domain.getVec<D>("min"), domain.getVec<D>("max"), kernel_.supportRadius(),
-                    periodic);
+    // Cells one support plus the neighbour lists' skin wide, so that the 3^D cells around a
+    // particle hold every pair a list must keep; a periodic axis too short for 3 such cells
+    // keeps support-wide cells and the skin shrinks to what the cells allow (down to 0: lists
+    // rebuilt at every rate evaluation).
+    const double support = kernel_.supportRadius(), wide = (1.0 + kSkinFraction) * support;
+    const Vec<D> lo = domain.getVec<D>("min"), hi = domain.getVec<D>("max");
+    bool fits = true;
+    for (int d = 0; d < D; ++d)
+        fits = fits && (!periodic[d] || std::floor((hi[d] - lo[d]) / wide) >= 3);
+    grid_ = Grid<D>(lo, hi, fits ? wide : support, periodic);
+    skin_ = kSkinFraction * support;
+    for (int d = 0; d < D; ++d)
+        if (grid_.count(d) > 1) skin_ = std::min(skin_, grid_.cellSize(d) - support);
+    skin_ = std::max(skin_, 0.0);
 }
 
 template <int D>
@@ -259,11 +276,6 @@ template <int D> void FluidSolver<D>::computeRates() {
         fluidRates<false, false, false>();
 }
 
-/// Skin of the neighbour lists, as a fraction of the kernel support: lists of (1.1)^D more
-/// entries, rebuilt every ~10 steps at the CFL limit (a particle moves < 0.2 % of the support
-/// per step at cfl 0.2 and c0 = 10 |v|max).
-constexpr double kSkinFraction = 0.1;
-
 template <int D> bool FluidSolver<D>::neighbourListsStale() const {
     const auto& x = fluid_.position();
     if (xAtBuild_.size() != x.size() || wallLists_.size() != walls_.size()) return true;
@@ -275,8 +287,7 @@ template <int D> bool FluidSolver<D>::neighbourListsStale() const {
     for (std::ptrdiff_t i = 0; i < n; ++i)
         moved2 = std::max(moved2, (x[i] - xAtBuild_[i]).squaredNorm());
     // A fluid pair's distance changes by at most twice the largest displacement.
-    const double skin = kSkinFraction * kernel_.supportRadius();
-    return 4.0 * moved2 >= skin * skin;
+    return 4.0 * moved2 >= skin_ * skin_;
 }
 
 template <int D> void FluidSolver<D>::buildNeighbourLists() {
@@ -284,7 +295,7 @@ template <int D> void FluidSolver<D>::buildNeighbourLists() {
     for (std::size_t w = 0; w < walls_.size(); ++w) wallCells_[w].build(grid_, walls_[w]);
     const auto& x = fluid_.position();
     xAtBuild_ = x;
-    const double radius = (1.0 + kSkinFraction) * kernel_.supportRadius(), r2 = radius * radius;
+    const double radius = kernel_.supportRadius() + skin_, r2 = radius * radius;
     auto fluidAt = [&](std::size_t i) -> const Vec<D>& { return x[i]; };
     fluidList_.build<D>(x.size(), fluidAt, fluidCells_, x.data(), r2);
     fluidWallLists_.resize(walls_.size());
@@ -330,12 +341,14 @@ template <int D> PairConstants<D> FluidSolver<D>::pairConstants() const {
                        static_cast<float>(2.0 * diffusion_.delta * h * c0),
                        {},
                        {},
-                       {}};
+                       {},
+                       false};
     for (int d = 0; d < D; ++d) {
         k.hydro[d] = static_cast<float>(-hydro * gravity_[d]);
         k.period[d] = grid_.periodic(d) ? grid_.length(d) : 0.0;
         k.half[d] =
             grid_.periodic(d) ? 0.5 * grid_.length(d) : std::numeric_limits<double>::infinity();
+        k.periodic = k.periodic || grid_.periodic(d);
     }
     return k;
 }
@@ -379,15 +392,23 @@ void FluidSolver<D>::fluidParticleRates(std::size_t i, const PairConstants<D>& k
     PairParticle<D> pi;
     for (int d = 0; d < D; ++d) pi.x[d] = f.x[d][i], pi.v[d] = f.v[d][i];
     pi.rho = f.rho[i], pi.drho = f.drho[i], pi.pr = f.pr[i], pi.c = f.c[i];
-    fluidNeighbours<D, AV, LAM, DIFF>(pi, f, fluidList_.begin(i), fluidList_.size(i), k, sums);
-    // Wall neighbours: no diffusion; artificial viscosity if it acts on walls; the laminar
-    // term against the no-slip velocity (E8), or none (free slip).
-    for (std::size_t w = 0; w < walls_.size(); ++w)
-        dispatch2(AV && av_.walls, LAM && wallInteraction_[w].noSlip, [&](auto avw, auto lamw) {
-            const auto& list = fluidWallLists_[w];
-            fluidNeighbours<D, decltype(avw)::value, decltype(lamw)::value, false>(
-                pi, wallPair_[w], list.begin(i), list.size(i), k, sums);
-        });
+    auto run = [&](auto per) {
+        constexpr bool PER = decltype(per)::value;
+        fluidNeighbours<D, AV, LAM, DIFF, PER>(pi, f, fluidList_.begin(i), fluidList_.size(i), k,
+                                               sums);
+        // Wall neighbours: no diffusion; artificial viscosity if it acts on walls; the laminar
+        // term against the no-slip velocity (E8), or none (free slip).
+        for (std::size_t w = 0; w < walls_.size(); ++w)
+            dispatch2(AV && av_.walls, LAM && wallInteraction_[w].noSlip, [&](auto avw, auto lamw) {
+                const auto& list = fluidWallLists_[w];
+                fluidNeighbours<D, decltype(avw)::value, decltype(lamw)::value, false, PER>(
+                    pi, wallPair_[w], list.begin(i), list.size(i), k, sums);
+            });
+    };
+    if (k.periodic)
+        run(std::true_type{});
+    else
+        run(std::false_type{});
 }
 
 template <int D> void FluidSolver<D>::wallRates(std::size_t w) {
@@ -404,8 +425,12 @@ template <int D> void FluidSolver<D>::wallRates(std::size_t w) {
         std::array<float, D> vi;
         for (int d = 0; d < D; ++d) xi[d] = x[i][d], vi[d] = static_cast<float>(v[i][d]);
         WallSums<D> sums;
-        wallNeighbours<D>(xi, vi, fluidPair_, wallLists_[w].begin(i), wallLists_[w].size(i), k,
-                          sums);
+        const auto* js = wallLists_[w].begin(i);
+        const std::size_t m = wallLists_[w].size(i);
+        if (k.periodic)
+            wallNeighbours<D, true>(xi, vi, fluidPair_, js, m, k, sums);
+        else
+            wallNeighbours<D, false>(xi, vi, fluidPair_, js, m, k, sums);
         drho[i] = sums.drho;
         // No-slip wall velocity of Adami, Hu & Adams (2012): the wall value mirrors the
         // Shepard-averaged fluid velocity about the wall's own, so v = v_wall at the interface.

@@ -100,6 +100,7 @@ private:
     NeighbourList fluidList_;   ///< fluid-fluid pairs within support + skin
     std::vector<NeighbourList> fluidWallLists_, wallLists_; ///< fluid-wall, wall-fluid pairs
     std::vector<Vec<D>> xAtBuild_; ///< fluid positions when the lists were built
+    double skin_ = 0.0;            ///< list radius - support; the cells are at least this wide
     long listBuilds_ = 0;
     PairFields<D> fluidPair_; ///< the pair loops' copies, refreshed at every rate evaluation
     std::vector<PairFields<D>> wallPair_;

@@ -61,12 +61,17 @@ template <int D> struct PairConstants {
     float h, eta2, alpha, beta, nu, diffusion; ///< diffusion = 2 delta h c0
     std::array<float, D> hydro;                ///< -rho0 g / c0^2 (Fourtakas), else 0
     std::array<double, D> period, half;        ///< periodic axes: L and L/2; others 0, inf
+    bool periodic;                             ///< any periodic axis
 };
 
-/// x_i - x_j of the nearest periodic image along periodic axes (pairs are closer than L/2).
-template <int D> inline double minimumImage(double e, const PairConstants<D>& k, int d) {
-    e = e > k.half[d] ? e - k.period[d] : e;
-    return e < -k.half[d] ? e + k.period[d] : e;
+/// x_i - x_j of the nearest periodic image along periodic axes (pairs are closer than L/2);
+/// compiled out (PER = false) in a domain without periodic axes.
+template <int D, bool PER> inline double minimumImage(double e, const PairConstants<D>& k, int d) {
+    if constexpr (PER) {
+        e = e > k.half[d] ? e - k.period[d] : e;
+        e = e < -k.half[d] ? e + k.period[d] : e;
+    }
+    return e;
 }
 
 /// Particle i of the fluid, as the pair loop reads it.
@@ -97,7 +102,7 @@ template <int D> struct FluidSums {
 /// Adds the `m` neighbours js (of the set `n`) to the sums of fluid particle i: continuity
 /// (E1), diffusion (E2, DIFF), pressure (E3), artificial (E4, AV) and laminar (E5, LAM)
 /// viscosity. List entries beyond the support and the self pair (r = 0) add exactly zero.
-template <int D, bool AV, bool LAM, bool DIFF>
+template <int D, bool AV, bool LAM, bool DIFF, bool PER>
 void fluidNeighbours(const PairParticle<D>& i, const PairFields<D>& n, const std::uint32_t* js,
                      std::size_t m, const PairConstants<D>& k, FluidSums<D>& out) {
     const double* x0 = n.x[0].data();
@@ -114,9 +119,9 @@ void fluidNeighbours(const PairParticle<D>& i, const PairFields<D>& n, const std
     float a0 = 0, a1 = 0, a2 = 0, di = 0, mui = 0;
     for (std::size_t t = 0; t < m; ++t) {
         const std::uint32_t j = js[t];
-        const double ex = minimumImage<D>(i.x[0] - x0[j], k, 0);
-        const double ey = minimumImage<D>(i.x[1] - x1[j], k, 1);
-        const double ez = D == 3 ? minimumImage<D>(i.x[D - 1] - x2[j], k, D - 1) : 0.0;
+        const double ex = minimumImage<D, PER>(i.x[0] - x0[j], k, 0);
+        const double ey = minimumImage<D, PER>(i.x[1] - x1[j], k, 1);
+        const double ez = D == 3 ? minimumImage<D, PER>(i.x[D - 1] - x2[j], k, D - 1) : 0.0;
         const double r2d = ex * ex + ey * ey + ez * ez;
         const float dx = static_cast<float>(ex), dy = static_cast<float>(ey);
         const float dz = static_cast<float>(ez), r2 = static_cast<float>(r2d);
@@ -171,7 +176,7 @@ template <int D> struct WallSums {
 
 /// Adds the `m` fluid neighbours js to the sums of wall particle i: wall continuity (E7) and
 /// the Shepard sums of the no-slip velocity (E8).
-template <int D>
+template <int D, bool PER>
 void wallNeighbours(const std::array<double, D>& xi, const std::array<float, D>& vi,
                     const PairFields<D>& n, const std::uint32_t* js, std::size_t m,
                     const PairConstants<D>& k, WallSums<D>& out) {
@@ -185,9 +190,9 @@ void wallNeighbours(const std::array<double, D>& xi, const std::array<float, D>&
     float di = 0, ws = 0, s0 = 0, s1 = 0, s2 = 0;
     for (std::size_t t = 0; t < m; ++t) {
         const std::uint32_t j = js[t];
-        const double ex = minimumImage<D>(xi[0] - x0[j], k, 0);
-        const double ey = minimumImage<D>(xi[1] - x1[j], k, 1);
-        const double ez = D == 3 ? minimumImage<D>(xi[D - 1] - x2[j], k, D - 1) : 0.0;
+        const double ex = minimumImage<D, PER>(xi[0] - x0[j], k, 0);
+        const double ey = minimumImage<D, PER>(xi[1] - x1[j], k, 1);
+        const double ez = D == 3 ? minimumImage<D, PER>(xi[D - 1] - x2[j], k, D - 1) : 0.0;
         const double r2d = ex * ex + ey * ey + ez * ez;
         const KernelValue kv = kernelSample(k.kernel, static_cast<float>(r2d));
         const float in = r2d < k.R2 ? 1.0f : 0.0f;
