@@ -6,8 +6,7 @@
 
 namespace tfsph {
 
-template <int D>
-Grid<D> buildGrid(const Dictionary& domain, const Dictionary& bcs, double support) {
+template <int D> std::array<bool, D> periodicAxes(const Dictionary& bcs) {
     std::array<bool, D> periodic{};
     const std::vector<std::string> axes = {"x", "y", "z"};
     for (const auto& a : bcs.get<std::vector<std::string>>("periodic")) {
@@ -17,7 +16,12 @@ Grid<D> buildGrid(const Dictionary& domain, const Dictionary& bcs, double suppor
                      fmt::format("unknown axis '{}'; allowed: x, y{}", a, D == 3 ? ", z" : ""));
         periodic[it - axes.begin()] = true;
     }
-    return Grid<D>(domain.getVec<D>("min"), domain.getVec<D>("max"), support, periodic);
+    return periodic;
+}
+
+template <int D>
+Grid<D> buildGrid(const Dictionary& domain, const Dictionary& bcs, double support) {
+    return Grid<D>(domain.getVec<D>("min"), domain.getVec<D>("max"), support, periodicAxes<D>(bcs));
 }
 
 template <int D>
@@ -88,6 +92,7 @@ void checkOverlap(const Grid<D>& grid, const ParticleSet<D>& phase,
 }
 
 #define TFSPH_SCENE_SETUP(D)                                                                       \
+    template std::array<bool, D> periodicAxes<D>(const Dictionary&);                               \
     template Grid<D> buildGrid<D>(const Dictionary&, const Dictionary&, double);                   \
     template void checkInsideDomain<D>(const Grid<D>&, const Dictionary&, const std::string&,      \
                                        const std::vector<Vec<D>>&);                                \

@@ -13,6 +13,9 @@
 
 namespace tfsph {
 
+/// The periodic axes listed in constant/boundaryConditions (`periodic: [x, ...]`).
+template <int D> std::array<bool, D> periodicAxes(const Dictionary& bcs);
+
 /// The cell grid of constant/geometry's `domain` with the periodic axes of
 /// constant/boundaryConditions.
 template <int D> Grid<D> buildGrid(const Dictionary& domain, const Dictionary& bcs, double support);
