@@ -172,7 +172,9 @@ def ratios(summary, new, old):
         o = [b for b in summary if b["build"] == old and all(b[k] == s[k] for k in ("case", "dp", "integrator", "threads"))]
         if o:
             lines.append(f"  {s['case']} dp {s['dp']} {s['integrator']} {s['threads']} thread(s): "
-                         f"{new}/{old} = {s['particle_steps_per_s'] / o[0]['particle_steps_per_s']:.3f}")
+                         f"{new}/{old} = {s['particle_steps_per_s'] / o[0]['particle_steps_per_s']:.3f} "
+                         f"(per CPU-second: "
+                         f"{s['particle_steps_per_cpu_s'] / o[0]['particle_steps_per_cpu_s']:.3f})")
     return "\n".join(lines)
 
 
@@ -195,7 +197,8 @@ def main():
     ap.add_argument("--markdown", help="write the summary table to this file")
     args = ap.parse_args()
 
-    runs_dir = HERE / "runs" / "bench"
+    # A directory per invocation: two benchmarks running at once must not share cases or binaries.
+    runs_dir = HERE / "runs" / f"bench_{os.getpid()}"
     builds = {"new": Path(args.build)}
     if args.baseline_build:
         builds["baseline"] = Path(args.baseline_build)

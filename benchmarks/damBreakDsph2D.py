@@ -102,6 +102,22 @@ def plot(rows):
     print(f"wrote {FIGURE}")
 
 
+def write_table(rows):
+    """The accuracy runs as a markdown table (results/damBreakDsph2D_accuracy.md)."""
+    head = ["build", "kernel", "dp [m]", "N", "steps", "solver wall [s]", "particle-steps/s",
+            "RMS no shift [%]", "RMS shifted [%]", "dT", "points", "others [CPUs]"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---:|" * len(head)]
+    for r in sorted(rows, key=lambda r: (r["kernel"], -float(r["dp"]), r["build"])):
+        lines.append("| " + " | ".join([
+            "this branch" if r["build"] == "new" else "before (33d8add)", r["kernel"], r["dp"],
+            r["particles"], r["steps"], f"{float(r['wall_s']):.0f}",
+            f"{float(r['particle_steps_per_s']) / 1e6:.2f} M", r["rms_noshift_pct"],
+            r["rms_shift_pct"], r["shift_dT"], r["points"], r["others_cpus"]]) + " |")
+    out = RESULTS.with_suffix(".md")
+    out.write_text("\n".join(lines) + "\n")
+    print(f"wrote {out}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dp", default="0.02,0.01,0.005")
@@ -137,6 +153,7 @@ def main():
             append_row(row)
             print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
     plot(read_rows())
+    write_table(read_rows())
 
 
 if __name__ == "__main__":

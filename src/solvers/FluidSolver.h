@@ -43,6 +43,9 @@ public:
     const Grid<D>& grid() const { return grid_; }
     /// Time spent in each phase so far (neighbour search, pair loops, integration, output).
     const PhaseTimes& phaseTimes() const { return times_; }
+    /// Call after replacing or reordering particles from outside (a restart): the neighbour
+    /// lists notice moved fluid particles by themselves, not reordered or replaced walls.
+    void invalidateNeighbourLists() { xAtBuild_.clear(); }
     double h() const { return kernel_.h(); }
     double dx() const { return dx_; }
 
