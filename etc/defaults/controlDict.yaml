@@ -11,7 +11,7 @@ checkpoint:
   wallInterval: 0          # [s] wall-clock time between checkpoints; 0 = none on wall time
   keep: 2                  # newest checkpoints kept in checkpoint/ (older ones are deleted)
 diagnosis:
-  minDensityRatio: 0.5     # stop when a particle's density < minDensityRatio * rho0
+  minDensityRatio: 0.1     # stop when a particle's density < minDensityRatio * rho0
   minTimeStepRatio: 1e-3   # stop when the stable time step < ratio * the initial estimate
   escapedParticles: stop   # stop | remove: particles that leave the domain
   lastGoodStateEvery: 1    # [steps] keep the state this often to write it on a blow-up; 0 = never
