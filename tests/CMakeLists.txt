@@ -21,7 +21,7 @@ tfsph_test(tfsphValidationTests validation ${VALIDATION_SOURCES})
 file(GLOB REGRESSION_SOURCES CONFIGURE_DEPENDS regression/*.cpp)
 tfsph_test(tfsphRegressionTests regression ${REGRESSION_SOURCES})
 
-foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D)
+foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCollapse2D cohesiveCut2D)
   add_test(NAME tutorialSmoke.${tutorial}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialSmoke.sh
             $<TARGET_FILE:tfsphSolver> $<TARGET_FILE:tfsphCheckCase>
