@@ -58,7 +58,6 @@ template <int D> void SoilSolver<D>::readPhase(const Dictionary& phases) {
     rho0_ = soil.get<double>("rho0", allowed::positive());
     Dictionary lawDict = soil.sub("law");
     law_ = Registry<SoilLaw>::instance().create(lawDict);
-    lawName_ = lawDict.get<std::string>("type");
     law_->setDimension(D);
     soundSpeed_ = std::sqrt(law_->youngsModulus() / rho0_);
     Dictionary dilatancyDict = soil.sub("dilatancy");

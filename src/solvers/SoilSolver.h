@@ -82,12 +82,8 @@ public:
 
     ParticleSet<D>& soil() { return soil_; }
     const ParticleSet<D>& soil() const { return soil_; }
-    const std::vector<ParticleSet<D>>& walls() const { return walls_; }
-    const SoilLaw& law() const { return *law_; }
     double h() const { return kernel_.h(); }
     double dx() const { return dx_; }
-    /// The sound speed sqrt(E / rho0) of the time-step limit [m/s].
-    double soundSpeed() const { return soundSpeed_; }
     /// Steps shorter than a requested fixed time step because it exceeded the stable one.
     long reducedSteps() const { return reducedSteps_; }
 
@@ -115,7 +111,7 @@ private:
 
     ParticleChecks checks_;
     std::unique_ptr<Kernel> kernelModel_;
-    std::string kernelName_, integratorName_, lawName_, dilatancyName_, avName_, stressName_,
+    std::string kernelName_, integratorName_, dilatancyName_, avName_, stressName_,
         stressDiffusionName_;
     KernelTable kernel_;
     std::unique_ptr<SoilLaw> law_;
