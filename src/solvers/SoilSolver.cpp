@@ -32,11 +32,6 @@ template <int D> DeformationRate deformation(const Eigen::Matrix<double, D, D>& 
     return d;
 }
 
-/// |gamma dot| = sqrt(gamma_ij gamma_ij / 2) of the deviatoric strain rate (seed paper Eq. 7).
-double shearRate(const Tensor3& strainRate) {
-    const Tensor3 g = deviator(strainRate);
-    return std::sqrt(0.5 * g.cwiseProduct(g).sum());
-}
 } // namespace
 
 template <int D> Tensor3 SoilSolver<D>::stress(const ParticleSet<D>& set, std::size_t i) {
@@ -303,6 +298,15 @@ template <int D> void SoilSolver<D>::soilRates() {
     kernel_.eval(dx_ * dx_, w0, unusedF);
     const Vec<D> g = gravity_;
     const double damp = damping() ? dampingCoefficient_ : 0.0;
+    // The wall fields the loop reads, looked up once rather than per particle.
+    struct WallFields {
+        const Vec<D>*x, *v, *vMirror;
+        const double* m;
+    };
+    std::vector<WallFields> walls;
+    for (const auto& set : walls_)
+        walls.push_back({set.position().data(), set.vector("velocity").data(),
+                         set.vector("mirrorVelocity").data(), set.scalar("mass").data()});
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     velocityGradient_.resize(n);
     maxMu_.resize(n);
@@ -339,11 +343,8 @@ template <int D> void SoilSolver<D>::soilRates() {
             if (diffuse) dsigma -= (diffusion * F * mj / rhoj) * (loadTensor<D>(sigma, j) - sigmai);
         });
         for (std::size_t w = 0; w < walls_.size(); ++w) {
-            const auto& set = walls_[w];
-            const Vec<D>* wx = set.position().data();
-            const Vec<D>* wv = set.vector("velocity").data();
-            const Vec<D>* wvMirror = set.vector("mirrorVelocity").data();
-            const double* wm = set.scalar("mass").data();
+            const Vec<D>*wx = walls[w].x, *wv = walls[w].v, *wvMirror = walls[w].vMirror;
+            const double* wm = walls[w].m;
             const Mat* wS = wallStressOverRho2_[w].data();
             wallCells_[w].forCandidates(xi, wx, [&](std::size_t j, const Vec<D>& dxv, double r2) {
                 if (r2 >= R2) return;
@@ -385,7 +386,9 @@ template <int D> void SoilSolver<D>::constitutiveRates() {
         const StressRate r = law_->rate(loadTensor<D>(sigma, i), d, psi, dt);
         storeTensor<D>(rate, i, diffuse ? Tensor3(r.rate + stressDiffusionRate_[i]) : r.rate);
         plasticRate[i] = r.plasticStrain;
-        if (evolves) phiRate[i] = dilatancy_->volumeFractionRate(phi[i], shearRate(d.strain));
+        if (evolves)
+            phiRate[i] =
+                dilatancy_->volumeFractionRate(phi[i], sqrtJ2(d.strain)); // |gamma dot|, Eq. 7
     }
 }
 
@@ -515,8 +518,7 @@ template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
                     kernelName_, hdx_, kernel_.h(), dx_, kernel_.supportRadius()));
     out.push_back(fmt::format("  time integration {}, cfl {}", integratorName_, cfl_));
     std::vector<std::string> terms = {"continuity", "stress divergence", "Jaumann stress rate"};
-    if (law_->yieldFunction(Tensor3::Zero(), 0.0) > -std::numeric_limits<double>::infinity())
-        terms.push_back("plastic return (tension cracking, stress scaling)");
+    if (law_->yields()) terms.push_back("plastic return (tension cracking, stress scaling)");
     if (dilatancy_->evolves()) terms.push_back("dilatancy (volume fraction)");
     if (av_.active())
         terms.push_back(fmt::format("artificial viscosity {} (alpha {}, beta {}{})", avName_,

@@ -233,12 +233,15 @@ TEST(PailhaPouliquenDilatancy, Eqs7And8) {
     EXPECT_LT(d->volumeFractionRate(0.60, 1.0), 0.0);
     EXPECT_GT(d->volumeFractionRate(0.55, 1.0), 0.0);
     EXPECT_EQ(d->volumeFractionRate(0.60, 0.0), 0.0);
-    // Sheared at |gamma dot| = 10 1/s, phi relaxes to phi_eq at the rate K3 phi |gamma dot|.
+    // Sheared at |gamma dot| = 10 1/s, phi follows the logistic solution of Eq. 7 with Eq. 8:
+    // u = phi - phiEq, u(t) = phiEq u0 e / (phiEq + u0 (1 - e)), e = exp(-K3 phiEq |gamma dot| t).
     double phi = 0.60;
-    const double dt = 1e-5;
-    for (int n = 0; n < 20000; ++n) phi += dt * d->volumeFractionRate(phi, 10.0);
-    const double expected = 0.58 + 0.02 * std::exp(-4.09 * 0.58 * 10.0 * 0.2);
-    EXPECT_NEAR(phi, expected, 2e-4);
+    const double dt = 1e-7, t = 0.02, u0 = 0.02;
+    for (int n = 0; n < 200000; ++n) phi += dt * d->volumeFractionRate(phi, 10.0);
+    const double e = std::exp(-4.09 * 0.58 * 10.0 * t);
+    const double expected = 0.58 + 0.58 * u0 * e / (0.58 + u0 * (1 - e));
+    EXPECT_GT(phi - 0.58, 0.005) << "not yet relaxed at this time";
+    EXPECT_NEAR(phi, expected, 1e-7);
     auto none = Registry<Dilatancy>::instance().create(Dictionary::fromString("type: none", "t"));
     EXPECT_FALSE(none->evolves());
     EXPECT_EQ(none->angle(0.7), 0.0);

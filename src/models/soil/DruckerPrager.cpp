@@ -28,7 +28,9 @@ void DruckerPrager::setDimension(int dimension) {
 
 DruckerPragerCoefficients DruckerPrager::coefficients(double psi) const {
     // The apparent friction angle theta' = theta + psi (the geometrical entanglement of the
-    // closure) cannot fall below zero: a negative slope would let tension grow without bound.
+    // closure) cannot fall below zero, where the cone would open towards tension. At zero the
+    // surface is the cylinder sqrt(J2) = k (purely cohesive soil, as Taylor's cut height
+    // assumes): it has no apex, so isotropic tension is not cut.
     const double phi = std::clamp(theta_ + psi, 0.0, 89.0 * kDegree);
     const double c = cohesion_;
     switch (fit_) {

@@ -49,6 +49,8 @@ public:
     virtual double returnToYieldSurface(Tensor3& sigma, double psi) const;
     /// The yield function F of Eq. 10 (<= 0 admissible); -inf for a law without yield.
     virtual double yieldFunction(const Tensor3& sigma, double psi) const;
+    /// Whether the law has a yield surface (and so a plastic return).
+    virtual bool yields() const { return false; }
     /// One line for the scene report.
     virtual std::string describe() const;
 
