@@ -14,14 +14,13 @@ Checks: the short cut stands (toe moves < dx/2, crest settles < dx, max |v| < 1e
 write time); the tall cut fails (toe moves > 10 dx). Exit status 1 if any check fails.
 """
 import os
-import re
 import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
-from tfsphCase import app, case_from_args, write_times  # noqa: E402
+from tfsphCase import app, case_from_args, number, vector, write_times  # noqa: E402
 
 import matplotlib
 
@@ -33,18 +32,6 @@ STABILITY_NUMBER = 3.83   # Taylor, vertical cut, phi = 0
 V_STANDS = 1e-2           # [m/s]
 
 
-def number(text, key):
-    m = re.search(rf"^\s*{key}\s*:\s*([-+0-9.eE]+)", text, re.M)
-    if not m:
-        sys.exit(f"plot.py: no '{key}' found")
-    return float(m.group(1))
-
-
-def vector(text, pattern):
-    m = re.search(pattern + r"\s*\[([^\]]*)\]", text, re.M)
-    if not m:
-        sys.exit(f"plot.py: no match for '{pattern}'")
-    return [float(v) for v in m.group(1).split(",")]
 
 
 def read_case(case, tool):

@@ -1,6 +1,7 @@
 """Helpers shared by the tutorials' post-processing scripts: finding the tfsph applications and
 the write times of a case's VTK/<case>.pvd."""
 import os
+import re
 import shutil
 import sys
 import xml.etree.ElementTree as ET
@@ -32,3 +33,19 @@ def case_from_args(doc, default_case):
     pp = os.path.join(case, "postProcessing")
     os.makedirs(pp, exist_ok=True)
     return case, os.path.basename(case), pp
+
+
+def number(text, key):
+    """The number after `key:` on a line of a dictionary's text."""
+    m = re.search(rf"^\s*{key}\s*:\s*([-+0-9.eE]+)", text, re.M)
+    if not m:
+        sys.exit(f"plot.py: no '{key}' found")
+    return float(m.group(1))
+
+
+def vector(text, pattern):
+    """The list of numbers after the regular expression `pattern` in a dictionary's text."""
+    m = re.search(pattern + r"\s*\[([^\]]*)\]", text, re.M)
+    if not m:
+        sys.exit(f"plot.py: no match for '{pattern}'")
+    return [float(v) for v in m.group(1).split(",")]

@@ -14,14 +14,13 @@ surface monotone (no bin higher than the one to its left by more than dx); mass 
 change < 1e-12, particle count unchanged). Exit status 1 if any check fails.
 """
 import os
-import re
 import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
-from tfsphCase import app, case_from_args, write_times  # noqa: E402
+from tfsphCase import app, case_from_args, number, vector, write_times  # noqa: E402
 
 import matplotlib
 
@@ -35,18 +34,6 @@ T_REST = 1.0              # [s] at rest by this time
 TOL_MASS = 1e-12          # relative change of the total mass
 
 
-def number(text, key):
-    m = re.search(rf"^\s*{key}\s*:\s*([-+0-9.eE]+)", text, re.M)
-    if not m:
-        sys.exit(f"plot.py: no '{key}' found")
-    return float(m.group(1))
-
-
-def vector(text, pattern):
-    m = re.search(pattern + r"\s*\[([^\]]*)\]", text, re.M)
-    if not m:
-        sys.exit(f"plot.py: no match for '{pattern}'")
-    return [float(v) for v in m.group(1).split(",")]
 
 
 def export(case, t, csv):

@@ -11,14 +11,13 @@ surface, h = hdx * dx from the dictionaries. Tolerance: L2 = sqrt(mean e^2) <= 1
 Exit status 1 if either fails.
 """
 import os
-import re
 import subprocess
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
-from tfsphCase import app, case_from_args, write_times  # noqa: E402
+from tfsphCase import app, case_from_args, number, vector, write_times  # noqa: E402
 
 import matplotlib
 
@@ -28,18 +27,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 TOL_L2, TOL_MAX = 0.01, 0.03
 
 
-def number(text, key):
-    m = re.search(rf"^\s*{key}\s*:\s*([-+0-9.eE]+)", text, re.M)
-    if not m:
-        sys.exit(f"plot.py: no '{key}' found")
-    return float(m.group(1))
-
-
-def vector(text, pattern):
-    m = re.search(pattern + r"\s*\[([^\]]*)\]", text, re.M)
-    if not m:
-        sys.exit(f"plot.py: no match for '{pattern}'")
-    return [float(v) for v in m.group(1).split(",")]
 
 
 def main():
