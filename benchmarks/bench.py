@@ -38,6 +38,7 @@ CASES = {
     "damBreakDsph2D": (HERE / "damBreakDsph2D", "0.01"),
     "damBreak2D": (ROOT / "tutorials" / "damBreak2D", "0.00142875"),
     "damBreak3D": (ROOT / "tutorials" / "damBreak3D", None),
+    "periodicBox3D": (HERE / "periodicBox3D", None),
 }
 
 
@@ -78,7 +79,10 @@ def run_once(bindir, case, threads, steps, wait_policy):
     if phases_file.exists():
         phases_file.unlink()
     env = db.child_env(bindir, OMP_NUM_THREADS=str(threads), TFSPH_PHASE_TIMES=str(phases_file))
-    env["OMP_WAIT_POLICY"] = wait_policy
+    if wait_policy == "default":
+        env.pop("OMP_WAIT_POLICY", None)
+    else:
+        env["OMP_WAIT_POLICY"] = wait_policy
     db.clean_outputs(case)
     cmd = [str(bindir / "tfsphSolver"), "-case", str(case), "-quiet"]
     if steps:
@@ -188,7 +192,9 @@ def main():
     ap.add_argument("--end-time", type=float, default=100.0,
                     help="endTime of the runs [s] (with --steps 0: full runs, as DualSPHysics's TimeMax)")
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--wait-policy", default="passive", help="OMP_WAIT_POLICY of the runs")
+    ap.add_argument("--wait-policy", default="default",
+                    help="OMP_WAIT_POLICY of the runs: default (unset: libgomp spins briefly, then "
+                    "sleeps, as a user's run), active, passive (kinder to a loaded machine)")
     ap.add_argument("--wait-quiet", type=float, default=0,
                     help="before each run wait up to this many s for other processes to use < 0.3 CPUs")
     ap.add_argument("--build", default=str(ROOT / "build"), help="build directory to measure")

@@ -14,4 +14,4 @@ diagnosis:
   minDensityRatio: 0.1     # stop when a particle's density < minDensityRatio * rho0
   minTimeStepRatio: 1e-3   # stop when the stable time step < ratio * the initial estimate
   escapedParticles: stop   # stop | remove: particles that leave the domain
-  lastGoodStateEvery: 1    # [steps] keep the state this often to write it on a blow-up; 0 = never
+  lastGoodStateEvery: 10   # [steps] keep the state this often to write it on a blow-up; 0 = never

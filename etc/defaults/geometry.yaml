@@ -8,3 +8,4 @@ walls: []
 blockEntry:          # defaults of each entry of blocks
   hydrostatic: true  # water blocks: start at hydrostatic density below the block's top surface
   initialStress: []  # soil blocks: [xx, yy, zz, xy] (2D) or [xx, yy, zz, xy, xz, yz] (3D) [Pa]; [] = zero
+  geostatic: {}      # soil blocks: {K0: ratio}: add the geostatic stress below the block's top surface; {} = none

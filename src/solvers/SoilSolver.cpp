@@ -172,15 +172,43 @@ template <int D>
 void SoilSolver<D>::initialStress(const Dictionary& block, std::size_t first, std::size_t last) {
     using L = StressLayout<D>;
     const auto values = block.get<std::vector<double>>("initialStress");
-    if (values.empty()) return;
-    if (static_cast<int>(values.size()) != L::count)
+    if (!values.empty() && static_cast<int>(values.size()) != L::count)
         block.fail("initialStress",
                    fmt::format("expected {} components [{}] in Pa ({}D), found {}", L::count,
                                D == 2 ? "xx, yy, zz, xy" : "xx, yy, zz, xy, xz, yz", D,
                                values.size()));
-    for (int k = 0; k < L::count; ++k) {
+    for (int k = 0; k < static_cast<int>(values.size()); ++k) {
         auto& f = soil_.scalar(L::names[k]);
         std::fill(f.begin() + first, f.begin() + last, values[k]);
+    }
+    const Dictionary geostatic = block.sub("geostatic");
+    if (geostatic.has("K0")) addGeostaticStress(geostatic, first, last);
+}
+
+template <int D>
+void SoilSolver<D>::addGeostaticStress(const Dictionary& geostatic, std::size_t first,
+                                       std::size_t last) {
+    const double K0 = geostatic.get<double>("K0", allowed::positive());
+    const double g = gravity_.norm();
+    if (g <= 0)
+        geostatic.fail("K0", "a geostatic start needs gravity (constant/phaseProperties "
+                             "gravity is zero)");
+    // The block at rest behind its supports: below its surface s (half a spacing above its top
+    // row, as the hydrostatic water start) the vertical stress carries the weight above,
+    // sigma_v = -rho0 |g| (s - z), and every horizontal direction (sigma_zz of plane strain too)
+    // K0 sigma_v.
+    Vec<3> up = Vec<3>::Zero();
+    up.template head<D>() = -gravity_ / g;
+    const auto& x = soil_.position();
+    double surface = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = first; i < last; ++i)
+        surface = std::max(surface, x[i].dot(up.template head<D>()) + 0.5 * dx_);
+    const Tensor3 direction =
+        K0 * (Tensor3::Identity() - up * up.transpose()) + up * up.transpose();
+    const auto comp = stressColumns<D>(soil_);
+    for (std::size_t i = first; i < last; ++i) {
+        const double sigmaV = -rho0_ * g * (surface - x[i].dot(up.template head<D>()));
+        storeTensor<D>(comp, i, loadTensor<D>(comp, i) + sigmaV * direction);
     }
 }
 

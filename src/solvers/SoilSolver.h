@@ -100,6 +100,7 @@ private:
     void buildParticles(const Dictionary& geometry, const Dictionary& bcs);
     void buildSoilBlocks(const Dictionary& geometry, const ShapeContext& ctx);
     void initialStress(const Dictionary& block, std::size_t first, std::size_t last);
+    void addGeostaticStress(const Dictionary& geostatic, std::size_t first, std::size_t last);
     void addStressFields(ParticleSet<D>& set, bool rates);
     void prepareParticleTerms();
     void wallStress(std::size_t w);

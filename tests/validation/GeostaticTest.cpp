@@ -4,6 +4,10 @@
 // strain, and in 3D both lateral stresses). Metric after 0.5 s: max |sigma_yy - ref| <= 2 % of
 // rho0 g H over every particle; the mean ratio of the lateral to the vertical stress below the
 // top two rows within 5 % of K0; residual speed < 1e-4 m/s.
+// The geostatic start (geometry block key geostatic: {K0}) of a Drucker-Prager column: the same
+// reference holds at t = 0 to round-off with the lateral ratio K0 given, and the column stays
+// in equilibrium without damping: after 0.2 s max |v| is below a tenth of that of the same
+// column started from zero stress, and sigma_yy is still within 2 % of rho0 g H.
 
 #include "io/Case.h"
 #include "solvers/SoilSolver.h"
@@ -81,6 +85,90 @@ TEST(Geostatic, ElasticColumn2D) {
 }
 TEST(Geostatic, ElasticColumn3D) {
     checkGeostatic<3>();
+}
+
+/// A Drucker-Prager column (theta 30 deg) on a free-slip floor with periodic sides, undamped,
+/// started from zero stress or from the geostatic state with lateral ratio K0 (`geostatic`).
+std::string drySandColumn(const std::string& name, const std::string& geostatic) {
+    const std::string dir = test::scratchDir(name);
+    test::writeFile(dir, "system/controlDict",
+                    "application: tfsphSolver\nendTime: 0.2\nwriteInterval: 0.2\n");
+    test::writeFile(dir, "system/sphSchemes",
+                    "soil:\n  artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
+    test::writeFile(dir, "constant/phaseProperties",
+                    fmt::format("gravity: [0, -9.81]\nsoil:\n  rho0: {}\n  law: {{type: "
+                                "DruckerPragerNonAssociated, E: 1.0e7, nu: {}, frictionAngle: 30, "
+                                "cohesion: 0, dilatancyAngle: 0}}\n",
+                                kRho, kNu));
+    test::writeFile(dir, "constant/geometry",
+                    fmt::format("dimension: 2\nparticleSpacing: 0.025\ndomain: {{min: [0, -0.2], "
+                                "max: [0.25, 0.6]}}\nblocks:\n  - {{name: column, phase: soil, "
+                                "shape: box, min: [0, 0], max: [0.25, {}]{}}}\nwalls:\n  - {{name: "
+                                "floor, shape: box, min: [0, -0.2], max: [0.25, 0]}}\n",
+                                kH, geostatic));
+    test::writeFile(dir, "constant/boundaryConditions",
+                    "periodic: [x]\nfloor: {type: dynamic, noSlip: false}\n");
+    return dir;
+}
+
+double largestSpeed(const SoilSolver<2>& s) {
+    double vmax = 0;
+    for (const auto& v : s.soil().vector("velocity")) vmax = std::max(vmax, v.norm());
+    return vmax;
+}
+
+/// Largest |sigma_yy + rho0 g (H - y)| and |sigma_xx - K0 sigma_yy| over the column.
+std::pair<double, double> geostaticErrors(const SoilSolver<2>& s, double K0) {
+    double vertical = 0, lateral = 0;
+    const auto& x = s.soil().position();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const Tensor3 sigma = SoilSolver<2>::stress(s.soil(), i);
+        vertical = std::max(vertical, std::abs(sigma(1, 1) + kRho * kG * (kH - x[i][1])));
+        lateral = std::max(lateral, std::abs(sigma(0, 0) - K0 * sigma(1, 1)) +
+                                        std::abs(sigma(2, 2) - K0 * sigma(1, 1)));
+    }
+    return {vertical, lateral};
+}
+
+TEST(Geostatic, GeostaticStartIsInEquilibrium) {
+    constexpr double K0 = 0.5, scale = kRho * kG * kH; // Jaky: 1 - sin 30 deg
+    Case geostatic(drySandColumn("geostaticStart", ", geostatic: {K0: 0.5}"));
+    SoilSolver<2> s(geostatic);
+    const auto [vertical0, lateral0] = geostaticErrors(s, K0);
+    EXPECT_LE(vertical0, 1e-9 * scale);
+    EXPECT_LE(lateral0, 1e-9 * scale);
+    Case zero(drySandColumn("zeroStart", ""));
+    SoilSolver<2> z(zero);
+    double t = 0, tz = 0, vmax = 0, vmaxZero = 0;
+    while (t < 0.2) {
+        t += s.advance(0.2 - t);
+        vmax = std::max(vmax, largestSpeed(s));
+    }
+    while (tz < 0.2) {
+        tz += z.advance(0.2 - tz);
+        vmaxZero = std::max(vmaxZero, largestSpeed(z));
+    }
+    const double vertical = geostaticErrors(s, K0).first;
+    std::printf("geostatic start: max |v| %.3g m/s (zero-stress start %.3g m/s), max |sigma_yy "
+                "error| %.3f %% of rho g H after 0.2 s\n",
+                vmax, vmaxZero, 100 * vertical / scale);
+    EXPECT_LT(vmax, 0.1 * vmaxZero);
+    EXPECT_LE(vertical, 0.02 * scale);
+}
+
+TEST(Geostatic, GeostaticStartNeedsGravity) {
+    const std::string dir = drySandColumn("geostaticNoGravity", ", geostatic: {K0: 0.5}");
+    test::setKey(dir, "constant/phaseProperties", "gravity", "[0, 0]");
+    Case c(dir);
+    try {
+        SoilSolver<2> s(c);
+        FAIL() << "a geostatic start without gravity was accepted";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("geometry"), std::string::npos) << what;
+        EXPECT_NE(what.find("K0"), std::string::npos) << what;
+        EXPECT_NE(what.find("gravity"), std::string::npos) << what;
+    }
 }
 
 } // namespace
