@@ -83,7 +83,7 @@ def plot(rows):
         if not sel:
             continue
         t = [float(r["wall_s"]) for r in sel]
-        label = f"{kernel} ({'this branch' if build == 'new' else 'before (main)'})"
+        label = f"{kernel} ({'this build' if build == 'new' else 'baseline build'})"
         ax.plot(t, [float(r["rms_noshift_pct"]) for r in sel], "-" + mk, color=col, label=label + ", no shift")
         ax.plot(t, [float(r["rms_shift_pct"]) for r in sel], "--" + mk, color=col, mfc="none",
                 label=label + ", best shift")
@@ -109,7 +109,7 @@ def write_table(rows):
     lines = ["| " + " | ".join(head) + " |", "|" + "---:|" * len(head)]
     for r in sorted(rows, key=lambda r: (r["kernel"], -float(r["dp"]), r["build"])):
         lines.append("| " + " | ".join([
-            "this branch" if r["build"] == "new" else "before (33d8add)", r["kernel"], r["dp"],
+            "this build" if r["build"] == "new" else "baseline build", r["kernel"], r["dp"],
             r["particles"], r["steps"], f"{float(r['wall_s']):.0f}",
             f"{float(r['particle_steps_per_s']) / 1e6:.2f} M", r["rms_noshift_pct"],
             r["rms_shift_pct"], r["shift_dT"], r["points"], r["others_cpus"]]) + " |")

@@ -22,7 +22,7 @@ template <int D> FluidSolver<D>::FluidSolver(const Case& c) : checks_(c.controlD
     readPhase(c.phaseProperties());
     readSchemes(c.sphSchemes());
     buildParticles(c.geometry(), c.boundaryConditions());
-    integrator_->prepare(*this);
+    schemes_.integrator->prepare(*this);
     stateChanged();
 }
 
@@ -43,14 +43,7 @@ template <int D> void FluidSolver<D>::readPhase(const Dictionary& phases) {
 }
 
 template <int D> void FluidSolver<D>::readSchemes(const Dictionary& schemes) {
-    Dictionary kernelDict = schemes.sub("kernel");
-    kernelModel_ = Registry<Kernel>::instance().create(kernelDict);
-    kernelName_ = kernelDict.get<std::string>("type");
-    hdx_ = schemes.get<double>("hdx", allowed::range(0.5, 3.0, false, false));
-    cfl_ = schemes.get<double>("cfl", allowed::range(0.0, 1.0, true, false));
-    Dictionary integ = schemes.sub("timeIntegration");
-    integrator_ = Registry<Integrator<D>>::instance().create(integ);
-    integratorName_ = integ.get<std::string>("type");
+    schemes_ = readCommonSchemes<D>(schemes);
     Dictionary avDict = schemes.sub("artificialViscosity");
     av_ = Registry<ArtificialViscosity>::instance().create(avDict)->coefficients();
     avName_ = avDict.get<std::string>("type");
@@ -67,7 +60,7 @@ template <int D> void FluidSolver<D>::addFields(ParticleSet<D>& set) {
 template <int D>
 void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary& bcs) {
     dx_ = geometry.get<double>("particleSpacing", allowed::positive());
-    kernel_ = KernelTable(*kernelModel_, hdx_ * dx_, D);
+    kernel_ = KernelTable(*schemes_.kernel, schemes_.hdx * dx_, D);
     const int layers = static_cast<int>(std::ceil(kernel_.supportRadius() / dx_ - 1e-9));
     const ShapeContext ctx{dx_, layers};
     buildGrid(geometry.sub("domain"), bcs);
@@ -399,16 +392,16 @@ template <int D> double FluidSolver<D>::stableTimeStep() const {
     }
     // Force and acoustic (CFL) conditions (Monaghan 1992; seed paper Eq. 31), viscous condition.
     double dt = std::min(std::sqrt(h / std::sqrt(std::max(amax2, 1e-300))), dtcv);
-    if (nu_ > 0) dt = std::min(dt, 0.125 * h * h / nu_ / cfl_);
-    return cfl_ * dt;
+    if (nu_ > 0) dt = std::min(dt, 0.125 * h * h / nu_ / schemes_.cfl);
+    return schemes_.cfl * dt;
 }
 
 template <int D> double FluidSolver<D>::estimatedTimeStep() const {
     const double h = kernel_.h();
     double dt = h / eos_->c0();
     if (gravity_.norm() > 0) dt = std::min(dt, std::sqrt(h / gravity_.norm()));
-    if (nu_ > 0) dt = std::min(dt, 0.125 * h * h / nu_ / cfl_);
-    return cfl_ * dt;
+    if (nu_ > 0) dt = std::min(dt, 0.125 * h * h / nu_ / schemes_.cfl);
+    return schemes_.cfl * dt;
 }
 
 template <int D> void FluidSolver<D>::stateChanged() {
@@ -452,7 +445,7 @@ template <int D> double FluidSolver<D>::advance(double dtMax) {
                times_.seconds(Phase::fluidLoop);
     };
     const double ratesBefore = rates();
-    const double dt = integrator_->advance(*this, dtMax);
+    const double dt = schemes_.integrator->advance(*this, dtMax);
     // Integration = the step minus its rate evaluations (updates, EOS, checks).
     times_.add(Phase::integration,
                std::chrono::duration<double>(PhaseTimes::Clock::now() - start).count() -
@@ -505,8 +498,9 @@ template <int D> std::vector<std::string> FluidSolver<D>::describe() const {
                               nu_ > 0 ? fmt::format(" (nu {} m^2/s)", nu_) : ""));
     out.push_back(
         fmt::format("  kernel {} with h = {} dx = {:.6g} m (dx = {:.6g} m), support {:.6g} m",
-                    kernelName_, hdx_, kernel_.h(), dx_, kernel_.supportRadius()));
-    out.push_back(fmt::format("  time integration {}, cfl {}", integratorName_, cfl_));
+                    schemes_.kernelName, schemes_.hdx, kernel_.h(), dx_, kernel_.supportRadius()));
+    out.push_back(
+        fmt::format("  time integration {}, cfl {}", schemes_.integratorName, schemes_.cfl));
     std::vector<std::string> terms = {"continuity", "pressure gradient"};
     if (av_.active())
         terms.push_back(fmt::format("artificial viscosity {} (alpha {}, beta {}{})", avName_,
@@ -530,7 +524,7 @@ template <int D> void FluidSolver<D>::saveState(CheckpointWriter& out) const {
     out.set(fluid_);
     for (const auto& w : walls_) out.set(w);
     out.integer("FluidSolver.nextId", nextId_);
-    integrator_->saveState(out);
+    schemes_.integrator->saveState(out);
     std::vector<double> built;
     for (const auto& x : xAtBuild_) built.insert(built.end(), x.data(), x.data() + D);
     out.array("FluidSolver.positionsAtListBuild", built);
@@ -547,7 +541,7 @@ template <int D> void FluidSolver<D>::loadState(CheckpointReader& in) {
     in.set(fluid_);
     for (auto& w : walls_) in.set(w);
     nextId_ = in.integer("FluidSolver.nextId");
-    integrator_->loadState(in);
+    schemes_.integrator->loadState(in);
     const auto built = in.array<double>("FluidSolver.positionsAtListBuild");
     xAtBuild_.resize(built.size() / D);
     for (std::size_t i = 0; i < xAtBuild_.size(); ++i)

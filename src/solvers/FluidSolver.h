@@ -16,6 +16,7 @@
 #include "solvers/PairLoop.h"
 #include "solvers/ParticleChecks.h"
 #include "solvers/PhaseTimes.h"
+#include "solvers/SceneSetup.h"
 #include "solvers/Solver.h"
 
 namespace tfsph {
@@ -31,7 +32,9 @@ public:
     std::vector<BlockCount> blocks() const override;
     std::vector<std::string> describe() const override;
     double estimatedTimeStep() const override;
-    int rateEvaluationsPerStep() const override { return integrator_->rateEvaluationsPerStep(); }
+    int rateEvaluationsPerStep() const override {
+        return schemes_.integrator->rateEvaluationsPerStep();
+    }
     void saveState(CheckpointWriter& out) const override;
     void loadState(CheckpointReader& in) override;
     std::string timeStepLimit() const override;
@@ -80,16 +83,15 @@ private:
 
     std::string phaseName_ = "water";
     ParticleChecks checks_;
-    std::unique_ptr<Kernel> kernelModel_;
-    std::string kernelName_, eosName_, avName_, viscName_, diffName_, integratorName_;
+    CommonSchemes<D> schemes_;
+    std::string eosName_, avName_, viscName_, diffName_;
     KernelTable kernel_;
     std::unique_ptr<EquationOfState> eos_;
     ArtificialViscosityCoefficients av_;
     DensityDiffusionCoefficients diffusion_;
     double nu_ = 0.0;
-    double dx_ = 0.0, hdx_ = 0.0, cfl_ = 0.2;
+    double dx_ = 0.0;
     Vec<D> gravity_ = Vec<D>::Zero();
-    std::unique_ptr<Integrator<D>> integrator_;
 
     Grid<D> grid_;
     ParticleSet<D> fluid_{"water"};

@@ -6,6 +6,19 @@
 
 namespace tfsph {
 
+template <int D> CommonSchemes<D> readCommonSchemes(const Dictionary& schemes) {
+    CommonSchemes<D> out;
+    const Dictionary kernel = schemes.sub("kernel");
+    out.kernel = Registry<Kernel>::instance().create(kernel);
+    out.kernelName = kernel.get<std::string>("type");
+    out.hdx = schemes.get<double>("hdx", allowed::range(0.5, 3.0, false, false));
+    out.cfl = schemes.get<double>("cfl", allowed::range(0.0, 1.0, true, false));
+    const Dictionary integration = schemes.sub("timeIntegration");
+    out.integrator = Registry<Integrator<D>>::instance().create(integration);
+    out.integratorName = integration.get<std::string>("type");
+    return out;
+}
+
 template <int D> std::array<bool, D> periodicAxes(const Dictionary& bcs) {
     std::array<bool, D> periodic{};
     const std::vector<std::string> axes = {"x", "y", "z"};
@@ -92,6 +105,7 @@ void checkOverlap(const Grid<D>& grid, const ParticleSet<D>& phase,
 }
 
 #define TFSPH_SCENE_SETUP(D)                                                                       \
+    template CommonSchemes<D> readCommonSchemes<D>(const Dictionary&);                             \
     template std::array<bool, D> periodicAxes<D>(const Dictionary&);                               \
     template Grid<D> buildGrid<D>(const Dictionary&, const Dictionary&, double);                   \
     template void checkInsideDomain<D>(const Grid<D>&, const Dictionary&, const std::string&,      \

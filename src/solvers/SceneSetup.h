@@ -7,11 +7,27 @@
 #include "core/CellList.h"
 #include "core/Dictionary.h"
 #include "io/shapes/Shape.h"
+#include "models/integrators/Integrator.h"
+#include "models/kernels/Kernel.h"
+
+#include <memory>
 
 #include <string>
 #include <vector>
 
 namespace tfsph {
+
+/// What every solver reads from system/sphSchemes: the kernel, h/dx, the CFL number and the time
+/// integrator, each model with the name it was selected by (for the scene report).
+template <int D> struct CommonSchemes {
+    std::unique_ptr<Kernel> kernel;
+    std::string kernelName;
+    double hdx = 0.0, cfl = 0.0;
+    std::unique_ptr<Integrator<D>> integrator;
+    std::string integratorName;
+};
+
+template <int D> CommonSchemes<D> readCommonSchemes(const Dictionary& schemes);
 
 /// The periodic axes listed in constant/boundaryConditions (`periodic: [x, ...]`).
 template <int D> std::array<bool, D> periodicAxes(const Dictionary& bcs);

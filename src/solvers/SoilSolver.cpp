@@ -42,7 +42,7 @@ template <int D> SoilSolver<D>::SoilSolver(const Case& c) : checks_(c.controlDic
     readPhase(c.phaseProperties());
     readSchemes(c.sphSchemes());
     buildParticles(c.geometry(), c.boundaryConditions());
-    integrator_->prepare(*this);
+    schemes_.integrator->prepare(*this);
     lastDt_ = estimatedTimeStep();
     stateChanged();
 }
@@ -66,14 +66,7 @@ template <int D> void SoilSolver<D>::readPhase(const Dictionary& phases) {
 }
 
 template <int D> void SoilSolver<D>::readSchemes(const Dictionary& schemes) {
-    Dictionary kernelDict = schemes.sub("kernel");
-    kernelModel_ = Registry<Kernel>::instance().create(kernelDict);
-    kernelName_ = kernelDict.get<std::string>("type");
-    hdx_ = schemes.get<double>("hdx", allowed::range(0.5, 3.0, false, false));
-    cfl_ = schemes.get<double>("cfl", allowed::range(0.0, 1.0, true, false));
-    Dictionary integ = schemes.sub("timeIntegration");
-    integrator_ = Registry<Integrator<D>>::instance().create(integ);
-    integratorName_ = integ.get<std::string>("type");
+    schemes_ = readCommonSchemes<D>(schemes);
     Dictionary soil = schemes.sub("soil");
     Dictionary avDict = soil.sub("artificialViscosity");
     av_ = Registry<ArtificialViscosity>::instance().create(avDict)->coefficients();
@@ -102,7 +95,7 @@ template <int D> void SoilSolver<D>::addStressFields(ParticleSet<D>& set, bool r
 template <int D>
 void SoilSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary& bcs) {
     dx_ = geometry.get<double>("particleSpacing", allowed::positive());
-    kernel_ = KernelTable(*kernelModel_, hdx_ * dx_, D);
+    kernel_ = KernelTable(*schemes_.kernel, schemes_.hdx * dx_, D);
     const int layers = static_cast<int>(std::ceil(kernel_.supportRadius() / dx_ - 1e-9));
     const ShapeContext ctx{dx_, layers};
     grid_ = buildGrid<D>(geometry.sub("domain"), bcs, kernel_.supportRadius());
@@ -434,14 +427,14 @@ template <int D> double SoilSolver<D>::stableTimeStep() const {
     // Bui et al. 2008) and the force limit.
     const double dt =
         std::min(h / (soundSpeed_ + mumax), std::sqrt(h / std::sqrt(std::max(amax2, 1e-300))));
-    return cfl_ * dt;
+    return schemes_.cfl * dt;
 }
 
 template <int D> double SoilSolver<D>::estimatedTimeStep() const {
     const double h = kernel_.h();
     double dt = h / soundSpeed_;
     if (gravity_.norm() > 0) dt = std::min(dt, std::sqrt(h / gravity_.norm()));
-    return cfl_ * dt;
+    return schemes_.cfl * dt;
 }
 
 template <int D> bool SoilSolver<D>::damping() const {
@@ -478,7 +471,7 @@ template <int D> void SoilSolver<D>::checkParticles() const {
 
 template <int D> double SoilSolver<D>::advance(double dtMax) {
     const bool fixed = requestedTimeStep_ > 0 && requestedTimeStep_ < dtMax;
-    const double dt = integrator_->advance(*this, fixed ? requestedTimeStep_ : dtMax);
+    const double dt = schemes_.integrator->advance(*this, fixed ? requestedTimeStep_ : dtMax);
     if (fixed && dt < requestedTimeStep_ * (1.0 - 1e-12)) reportReducedStep(dt, requestedTimeStep_);
     lastDt_ = dt;
     time_ += dt;
@@ -491,7 +484,7 @@ template <int D> void SoilSolver<D>::reportReducedStep(double dt, double request
         info("Warning: system/sphSchemes: soil.timeStep {:.4g} s exceeds the stable time step "
              "{:.4g} s of this scene (cfl {} x h / (sound speed sqrt(E/rho0) = {:.4g} m/s), and "
              "the force limit): steps are reduced to the stable one",
-             requested, dt, cfl_, soundSpeed_);
+             requested, dt, schemes_.cfl, soundSpeed_);
 }
 
 template <int D> void SoilSolver<D>::write(PvdCollection& pvd, double time, int index) const {
@@ -543,8 +536,9 @@ template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
                               hasVolumeFraction_ ? fmt::format(", phi0 {}", phi0_) : ""));
     out.push_back(
         fmt::format("  kernel {} with h = {} dx = {:.6g} m (dx = {:.6g} m), support {:.6g} m",
-                    kernelName_, hdx_, kernel_.h(), dx_, kernel_.supportRadius()));
-    out.push_back(fmt::format("  time integration {}, cfl {}", integratorName_, cfl_));
+                    schemes_.kernelName, schemes_.hdx, kernel_.h(), dx_, kernel_.supportRadius()));
+    out.push_back(
+        fmt::format("  time integration {}, cfl {}", schemes_.integratorName, schemes_.cfl));
     std::vector<std::string> terms = {"continuity", "stress divergence", "Jaumann stress rate"};
     if (law_->yields()) terms.push_back("plastic return (tension cracking, stress scaling)");
     if (dilatancy_->evolves()) terms.push_back("dilatancy (volume fraction)");
@@ -576,7 +570,7 @@ template <int D> void SoilSolver<D>::saveState(CheckpointWriter& out) const {
     out.scalar("SoilSolver.time", time_);
     out.scalar("SoilSolver.lastDt", lastDt_);
     out.integer("SoilSolver.reducedSteps", reducedSteps_);
-    integrator_->saveState(out);
+    schemes_.integrator->saveState(out);
 }
 
 template <int D> void SoilSolver<D>::loadState(CheckpointReader& in) {
@@ -586,7 +580,7 @@ template <int D> void SoilSolver<D>::loadState(CheckpointReader& in) {
     time_ = in.scalar("SoilSolver.time");
     lastDt_ = in.scalar("SoilSolver.lastDt");
     reducedSteps_ = in.integer("SoilSolver.reducedSteps");
-    integrator_->loadState(in);
+    schemes_.integrator->loadState(in);
 }
 
 template <int D> std::string SoilSolver<D>::timeStepLimit() const {

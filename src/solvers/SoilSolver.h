@@ -17,6 +17,7 @@
 #include "models/soil/SoilLaw.h"
 #include "models/viscosity/ArtificialViscosity.h"
 #include "solvers/ParticleChecks.h"
+#include "solvers/SceneSetup.h"
 #include "solvers/Solver.h"
 
 #include <array>
@@ -70,7 +71,9 @@ public:
     std::vector<BlockCount> blocks() const override;
     std::vector<std::string> describe() const override;
     double estimatedTimeStep() const override;
-    int rateEvaluationsPerStep() const override { return integrator_->rateEvaluationsPerStep(); }
+    int rateEvaluationsPerStep() const override {
+        return schemes_.integrator->rateEvaluationsPerStep();
+    }
     void saveState(CheckpointWriter& out) const override;
     void loadState(CheckpointReader& in) override;
     std::string timeStepLimit() const override;
@@ -111,20 +114,18 @@ private:
     void reportReducedStep(double dt, double dtMax);
 
     ParticleChecks checks_;
-    std::unique_ptr<Kernel> kernelModel_;
-    std::string kernelName_, integratorName_, dilatancyName_, avName_, stressName_,
-        stressDiffusionName_;
+    CommonSchemes<D> schemes_;
+    std::string dilatancyName_, avName_, stressName_, stressDiffusionName_;
     KernelTable kernel_;
     std::unique_ptr<SoilLaw> law_;
     std::unique_ptr<Dilatancy> dilatancy_;
     ArtificialViscosityCoefficients av_;
     ArtificialStressCoefficients artificialStress_;
     DensityDiffusionCoefficients stressDiffusion_;
-    std::unique_ptr<Integrator<D>> integrator_;
     double rho0_ = 0.0, soundSpeed_ = 0.0, phi0_ = 0.0;
     bool hasVolumeFraction_ = false;
     double dampingCoefficient_ = 0.0, dampingEndTime_ = 0.0;
-    double dx_ = 0.0, hdx_ = 0.0, cfl_ = 0.2;
+    double dx_ = 0.0;
     double requestedTimeStep_ = 0.0; ///< sphSchemes soil.timeStep; 0: adaptive
     long reducedSteps_ = 0;          ///< steps taken shorter than the requested time step
     Vec<D> gravity_ = Vec<D>::Zero();

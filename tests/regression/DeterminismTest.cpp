@@ -8,11 +8,10 @@
 #include "solvers/FluidSolver.h"
 
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include "TestSupport.h"
+#include "ThreadSupport.h"
 
-#include <cstring>
 #include <iostream>
 #include <limits>
 
@@ -20,49 +19,28 @@ using namespace tfsph;
 
 namespace {
 
-template <int D>
-std::map<Index, std::vector<double>> runWith(const std::string& dir, int threads, int steps) {
-    omp_set_num_threads(threads);
-    int running = 0;
-#pragma omp parallel
-#pragma omp single
-    running = omp_get_num_threads();
-    EXPECT_EQ(running, threads) << "the comparison needs the thread count it asks for";
+template <int D> test::FieldsById runWith(const std::string& dir, int threads, int steps) {
+    test::useThreads(threads);
     Case c(dir);
     FluidSolver<D> s(c);
     for (int k = 0; k < steps; ++k) s.advance(std::numeric_limits<double>::infinity());
-    std::map<Index, std::vector<double>> out;
-    const auto& set = s.fluid();
-    for (std::size_t i = 0; i < set.size(); ++i) {
-        auto& row = out[set.id()[i]];
-        for (const auto& [name, f] : set.scalars()) row.push_back(f[i]);
-        for (const auto& [name, f] : set.vectors())
-            for (int d = 0; d < D; ++d) row.push_back(f[i][d]);
-    }
-    omp_set_num_threads(2);
-    return out;
+    test::useThreads(2);
+    return test::fieldsById(s.fluid());
 }
 
 template <int D> void expectBitwiseEqual(const std::string& dir) {
-    auto one = runWith<D>(dir, 1, 150), two = runWith<D>(dir, 2, 150);
-    ASSERT_EQ(one.size(), two.size());
-    for (const auto& [id, row] : one) {
-        const auto& other = two.at(id);
-        ASSERT_EQ(row.size(), other.size());
-        EXPECT_EQ(std::memcmp(row.data(), other.data(), row.size() * sizeof(double)), 0)
-            << "particle " << id;
-    }
+    test::expectBitwiseEqual(runWith<D>(dir, 1, 150), runWith<D>(dir, 2, 150));
 }
 
 /// FNV-1a of every record the solver saves after `steps` steps with `threads` threads.
 std::uint64_t stateChecksum(const std::string& dir, int threads, int steps) {
-    omp_set_num_threads(threads);
+    test::useThreads(threads);
     Case c(dir);
     auto s = makeSolver(c);
     for (int k = 0; k < steps; ++k) s->advance(std::numeric_limits<double>::infinity());
     CheckpointWriter w;
     s->saveState(w);
-    omp_set_num_threads(2);
+    test::useThreads(2);
     return fnv1a(w.records().data(), w.records().size());
 }
 

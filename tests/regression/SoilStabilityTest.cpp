@@ -13,12 +13,11 @@
 #include "solvers/SoilSolver.h"
 
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include "TestSupport.h"
+#include "ThreadSupport.h"
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 using namespace tfsph;
@@ -123,38 +122,18 @@ TEST(SoilStability, TimeStepAboveTheSoilCflLimitIsReduced) {
     EXPECT_EQ(s2.reducedSteps(), 0);
 }
 
-std::map<Index, std::vector<double>> soilAfter(const std::string& dir, int threads, int steps) {
-    omp_set_num_threads(threads);
-    int running = 0;
-#pragma omp parallel
-#pragma omp single
-    running = omp_get_num_threads();
-    EXPECT_EQ(running, threads);
+test::FieldsById soilAfter(const std::string& dir, int threads, int steps) {
+    test::useThreads(threads);
     Case c(dir);
     SoilSolver<2> s(c);
     for (int k = 0; k < steps; ++k) s.advance(1.0);
-    std::map<Index, std::vector<double>> out;
-    const auto& set = s.soil();
-    for (std::size_t i = 0; i < set.size(); ++i) {
-        auto& row = out[set.id()[i]];
-        for (const auto& [name, f] : set.scalars()) row.push_back(f[i]);
-        for (const auto& [name, f] : set.vectors())
-            for (int d = 0; d < 2; ++d) row.push_back(f[i][d]);
-    }
-    omp_set_num_threads(2);
-    return out;
+    test::useThreads(2);
+    return test::fieldsById(s.soil());
 }
 
 TEST(SoilStability, OneAndTwoThreadsBitwiseIdentical) {
     auto dir = collapseCase("soilDeterminism");
-    auto one = soilAfter(dir, 1, 400), two = soilAfter(dir, 2, 400);
-    ASSERT_EQ(one.size(), two.size());
-    for (const auto& [id, row] : one) {
-        const auto& other = two.at(id);
-        ASSERT_EQ(row.size(), other.size());
-        EXPECT_EQ(std::memcmp(row.data(), other.data(), row.size() * sizeof(double)), 0)
-            << "particle " << id;
-    }
+    test::expectBitwiseEqual(soilAfter(dir, 1, 400), soilAfter(dir, 2, 400));
 }
 
 } // namespace
