@@ -192,7 +192,7 @@ def main():
     ap.add_argument("--end-time", type=float, default=100.0,
                     help="endTime of the runs [s] (with --steps 0: full runs, as DualSPHysics's TimeMax)")
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--wait-policy", default="default",
+    ap.add_argument("--wait-policy", default="default", choices=["default", "active", "passive"],
                     help="OMP_WAIT_POLICY of the runs: default (unset: libgomp spins briefly, then "
                     "sleeps, as a user's run), active, passive (kinder to a loaded machine)")
     ap.add_argument("--wait-quiet", type=float, default=0,

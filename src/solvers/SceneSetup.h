@@ -1,7 +1,8 @@
 #pragma once
-// The parts of building a scene that every solver shares: the cell grid of the domain with its
-// periodic axes, wall particle sets with their boundary conditions, and the checks that every
-// generated particle lies in the domain and no block overlaps a wall.
+// The parts of building a scene that every solver shares: the common schemes of sphSchemes, the
+// cell grid of the domain with its periodic axes, wall particle sets with their boundary
+// conditions, and the checks that every generated particle lies in the domain and no block
+// overlaps a wall.
 
 #include "boundaries/BoundaryCondition.h"
 #include "core/CellList.h"
@@ -11,7 +12,6 @@
 #include "models/kernels/Kernel.h"
 
 #include <memory>
-
 #include <string>
 #include <vector>
 
