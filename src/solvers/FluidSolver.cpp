@@ -149,9 +149,7 @@ void FluidSolver<D>::initialiseDensityAndMass(const std::vector<FluidBlock>& blo
     auto& rho = fluid_.scalar("density");
     const auto& x = fluid_.position();
     for (const auto& b : blocks) {
-        double surface = -std::numeric_limits<double>::infinity();
-        for (std::size_t i = b.first; i < b.last; ++i)
-            surface = std::max(surface, x[i].dot(up) + 0.5 * dx_);
+        const double surface = blockSurface<D>(x, b.first, b.last, up, dx_);
         const bool hydro = b.hydrostatic && g > 0;
         if (hydro) wallSurface = std::max(wallSurface, surface);
         for (std::size_t i = b.first; i < b.last; ++i)

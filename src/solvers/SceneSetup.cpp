@@ -3,6 +3,7 @@
 #include "core/Registry.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace tfsph {
 
@@ -17,6 +18,14 @@ template <int D> CommonSchemes<D> readCommonSchemes(const Dictionary& schemes) {
     out.integrator = Registry<Integrator<D>>::instance().create(integration);
     out.integratorName = integration.get<std::string>("type");
     return out;
+}
+
+template <int D>
+double blockSurface(const std::vector<Vec<D>>& x, std::size_t first, std::size_t last,
+                    const Vec<D>& up, double dx) {
+    double surface = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = first; i < last; ++i) surface = std::max(surface, x[i].dot(up) + 0.5 * dx);
+    return surface;
 }
 
 template <int D> std::array<bool, D> periodicAxes(const Dictionary& bcs) {
@@ -106,6 +115,8 @@ void checkOverlap(const Grid<D>& grid, const ParticleSet<D>& phase,
 
 #define TFSPH_SCENE_SETUP(D)                                                                       \
     template CommonSchemes<D> readCommonSchemes<D>(const Dictionary&);                             \
+    template double blockSurface<D>(const std::vector<Vec<D>>&, std::size_t, std::size_t,          \
+                                    const Vec<D>&, double);                                        \
     template std::array<bool, D> periodicAxes<D>(const Dictionary&);                               \
     template Grid<D> buildGrid<D>(const Dictionary&, const Dictionary&, double);                   \
     template void checkInsideDomain<D>(const Grid<D>&, const Dictionary&, const std::string&,      \

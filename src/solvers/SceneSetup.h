@@ -36,6 +36,12 @@ template <int D> std::array<bool, D> periodicAxes(const Dictionary& bcs);
 /// constant/boundaryConditions.
 template <int D> Grid<D> buildGrid(const Dictionary& domain, const Dictionary& bcs, double support);
 
+/// The free surface of particles first..last of `x` for hydrostatic and geostatic starts: half a
+/// spacing above the highest one along `up` (the lattice's top row lies dx/2 below its box).
+template <int D>
+double blockSurface(const std::vector<Vec<D>>& x, std::size_t first, std::size_t last,
+                    const Vec<D>& up, double dx);
+
 /// An InputError naming `block` when a point of `pts` lies outside the grid's box.
 template <int D>
 void checkInsideDomain(const Grid<D>& grid, const Dictionary& block, const std::string& name,

@@ -190,17 +190,16 @@ void SoilSolver<D>::addGeostaticStress(const Dictionary& geostatic, std::size_t 
     // row, as the hydrostatic water start) the vertical stress carries the weight above,
     // sigma_v = -rho0 |g| (s - z), and every horizontal direction (sigma_zz of plane strain too)
     // K0 sigma_v.
-    Vec<3> up = Vec<3>::Zero();
-    up.template head<D>() = -gravity_ / g;
+    const Vec<D> up = -gravity_ / g;
     const auto& x = soil_.position();
-    double surface = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = first; i < last; ++i)
-        surface = std::max(surface, x[i].dot(up.template head<D>()) + 0.5 * dx_);
+    const double surface = blockSurface<D>(x, first, last, up, dx_);
+    Vec<3> up3 = Vec<3>::Zero();
+    up3.template head<D>() = up;
     const Tensor3 direction =
-        K0 * (Tensor3::Identity() - up * up.transpose()) + up * up.transpose();
+        K0 * (Tensor3::Identity() - up3 * up3.transpose()) + up3 * up3.transpose();
     const auto comp = stressColumns<D>(soil_);
     for (std::size_t i = first; i < last; ++i) {
-        const double sigmaV = -rho0_ * g * (surface - x[i].dot(up.template head<D>()));
+        const double sigmaV = -rho0_ * g * (surface - x[i].dot(up));
         storeTensor<D>(comp, i, loadTensor<D>(comp, i) + sigmaV * direction);
     }
 }
