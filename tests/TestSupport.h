@@ -1,6 +1,8 @@
 #pragma once
 // Helpers for tests: scratch case directories copied from tutorials, with keys overridden.
 
+#include "io/Phases.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -17,6 +19,11 @@ inline std::string sourceDir() {
 }
 inline std::string dataFile(const std::string& name) {
     return sourceDir() + "/tests/data/" + name;
+}
+
+/// The one phase of a single-phase case, to build its solver directly.
+inline PhaseDefinition onlyPhase(const Case& c) {
+    return readPhases(c).front();
 }
 
 /// A fresh empty directory under the build tree's test scratch area.
@@ -93,11 +100,11 @@ inline std::string soilColumn(const std::string& name, int dimension) {
     std::ofstream(dir + "/system/sphSchemes")
         << "kernel: {type: WendlandC2}\nhdx: 1.5\ncfl: 0.2\ntimeIntegration: {type: "
         << (three ? "Verlet, eulerEvery: 7" : "Symplectic")
-        << "}\nsoil:\n  artificialViscosity: {type: Monaghan, alpha: 0.1}\n";
+        << "}\nphases:\n  soil:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n";
     std::ofstream(dir + "/constant/phaseProperties")
         << "gravity: " << (three ? "[0, 0, -9.81]" : "[0, -9.81]")
-        << "\nsoil:\n  rho0: 1850\n  law: {type: DruckerPragerNonAssociated, E: 1.5e6, nu: 0.3, "
-           "frictionAngle: 30}\n";
+        << "\nphases:\n  soil:\n    material: elastoPlastic\n    rho0: 1850\n"
+           "    law: {type: DruckerPragerNonAssociated, E: 1.5e6, nu: 0.3, frictionAngle: 30}\n";
     std::ofstream(dir + "/constant/geometry")
         << "dimension: " << dimension << "\nparticleSpacing: " << (three ? 0.008 : 0.004)
         << "\ndomain: {min: " << (three ? "[-0.03, -0.03, -0.03]" : "[-0.03, -0.03]")

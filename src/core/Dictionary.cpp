@@ -109,6 +109,13 @@ bool Dictionary::has(const std::string& key) const {
     return n.IsMap() && n[key].IsDefined();
 }
 
+std::vector<std::string> Dictionary::keys() const {
+    std::vector<std::string> out;
+    if (node_.IsMap())
+        for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+    return out;
+}
+
 YAML::Node Dictionary::lookup(const std::string& key, bool& fromDefaults) const {
     markUsed(key);
     const YAML::Node& n = node_;

@@ -40,6 +40,9 @@ public:
                                  YAML::Node defaults = YAML::Node());
 
     bool has(const std::string& key) const;
+    /// The keys present in this dictionary's file, in file order (not its defaults'): for maps
+    /// whose keys are names the user chooses, such as the phases.
+    std::vector<std::string> keys() const;
 
     /// Value of `key`; falls back to the default from etc/, else the key is required.
     template <class T> T get(const std::string& key) const;

@@ -18,19 +18,18 @@
 
 namespace tfsph {
 
-template <int D> FluidSolver<D>::FluidSolver(const Case& c) : checks_(c.controlDict()) {
-    readPhase(c.phaseProperties());
-    readSchemes(c.sphSchemes());
+template <int D>
+FluidSolver<D>::FluidSolver(const Case& c, const PhaseDefinition& phase)
+    : phaseName_(phase.name), checks_(c.controlDict()), fluid_(phase.name) {
+    gravity_ = c.phaseProperties().getVec<D>("gravity");
+    readPhase(phase.properties);
+    readSchemes(c.sphSchemes(), phase.schemes);
     buildParticles(c.geometry(), c.boundaryConditions());
     schemes_.integrator->prepare(*this);
     stateChanged();
 }
 
-template <int D> void FluidSolver<D>::readPhase(const Dictionary& phases) {
-    gravity_ = phases.getVec<D>("gravity");
-    Dictionary water = phases.sub(phaseName_);
-    if (!phases.has(phaseName_))
-        phases.fail(phaseName_, "the case defines no fluid phase; add a 'water:' dictionary");
+template <int D> void FluidSolver<D>::readPhase(const Dictionary& water) {
     const double rho0 = water.get<double>("rho0", allowed::positive());
     const double c0 = water.get<double>("c0", allowed::positive());
     Dictionary eosDict = water.sub("eos");
@@ -42,12 +41,13 @@ template <int D> void FluidSolver<D>::readPhase(const Dictionary& phases) {
     viscName_ = viscDict.get<std::string>("type");
 }
 
-template <int D> void FluidSolver<D>::readSchemes(const Dictionary& schemes) {
+template <int D>
+void FluidSolver<D>::readSchemes(const Dictionary& schemes, const Dictionary& phaseSchemes) {
     schemes_ = readCommonSchemes<D>(schemes);
-    Dictionary avDict = schemes.sub("artificialViscosity");
+    Dictionary avDict = phaseSchemes.sub("artificialViscosity");
     av_ = Registry<ArtificialViscosity>::instance().create(avDict)->coefficients();
     avName_ = avDict.get<std::string>("type");
-    Dictionary diffDict = schemes.sub("densityDiffusion");
+    Dictionary diffDict = phaseSchemes.sub("densityDiffusion");
     diffusion_ = Registry<DensityDiffusion>::instance().create(diffDict)->coefficients();
     diffName_ = diffDict.get<std::string>("type");
 }
@@ -489,8 +489,8 @@ template <int D> std::vector<BlockCount> FluidSolver<D>::blocks() const {
 
 template <int D> std::vector<std::string> FluidSolver<D>::describe() const {
     std::vector<std::string> out;
-    out.push_back(
-        fmt::format("Scene: {}D, phases: {} (fluid), wall sets: {}", D, phaseName_, walls_.size()));
+    out.push_back(fmt::format("Scene: {}D, phases: {} (weaklyCompressible), wall sets: {}", D,
+                              phaseName_, walls_.size()));
     out.push_back(fmt::format("  {}: eos {} (rho0 {} kg/m^3, c0 {} m/s), viscosity {}{}",
                               phaseName_, eosName_, eos_->rho0(), eos_->c0(), viscName_,
                               nu_ > 0 ? fmt::format(" (nu {} m^2/s)", nu_) : ""));

@@ -7,6 +7,7 @@
 
 #include "boundaries/BoundaryCondition.h"
 #include "core/CellList.h"
+#include "io/Phases.h"
 #include "io/shapes/Shape.h"
 #include "models/densityDiffusion/DensityDiffusion.h"
 #include "models/eos/EquationOfState.h"
@@ -23,7 +24,7 @@ namespace tfsph {
 
 template <int D> class FluidSolver final : public Solver, public IntegrationSystem<D> {
 public:
-    explicit FluidSolver(const Case& c);
+    FluidSolver(const Case& c, const PhaseDefinition& phase);
     ~FluidSolver() override;
 
     double advance(double dtMax) override;
@@ -57,8 +58,8 @@ public:
     double dx() const { return dx_; }
 
 private:
-    void readPhase(const Dictionary& phases);
-    void readSchemes(const Dictionary& schemes);
+    void readPhase(const Dictionary& water);
+    void readSchemes(const Dictionary& schemes, const Dictionary& phaseSchemes);
     struct FluidBlock {
         std::string name;
         std::size_t first, last; ///< particle range in the fluid set (before any sort)
@@ -81,7 +82,7 @@ private:
     void evaluateEos(ParticleSet<D>& set) const;
     void checkParticles() const;
 
-    std::string phaseName_ = "water";
+    std::string phaseName_;
     ParticleChecks checks_;
     CommonSchemes<D> schemes_;
     std::string eosName_, avName_, viscName_, diffName_;
@@ -94,7 +95,7 @@ private:
     Vec<D> gravity_ = Vec<D>::Zero();
 
     Grid<D> grid_;
-    ParticleSet<D> fluid_{"water"};
+    ParticleSet<D> fluid_;
     std::vector<ParticleSet<D>> walls_;
     std::vector<FluidBlock> fluidBlocks_;
     std::vector<WallInteraction> wallInteraction_;

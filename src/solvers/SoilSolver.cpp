@@ -38,18 +38,19 @@ template <int D> Tensor3 SoilSolver<D>::stress(const ParticleSet<D>& set, std::s
     return loadTensor<D>(stressColumns<D>(set), i);
 }
 
-template <int D> SoilSolver<D>::SoilSolver(const Case& c) : checks_(c.controlDict()) {
-    readPhase(c.phaseProperties());
-    readSchemes(c.sphSchemes());
+template <int D>
+SoilSolver<D>::SoilSolver(const Case& c, const PhaseDefinition& phase)
+    : phaseName_(phase.name), checks_(c.controlDict()), soil_(phase.name) {
+    gravity_ = c.phaseProperties().getVec<D>("gravity");
+    readPhase(phase.properties);
+    readSchemes(c.sphSchemes(), phase.schemes);
     buildParticles(c.geometry(), c.boundaryConditions());
     schemes_.integrator->prepare(*this);
     lastDt_ = estimatedTimeStep();
     stateChanged();
 }
 
-template <int D> void SoilSolver<D>::readPhase(const Dictionary& phases) {
-    gravity_ = phases.getVec<D>("gravity");
-    Dictionary soil = phases.sub("soil");
+template <int D> void SoilSolver<D>::readPhase(const Dictionary& soil) {
     rho0_ = soil.get<double>("rho0", allowed::positive());
     Dictionary lawDict = soil.sub("law");
     law_ = Registry<SoilLaw>::instance().create(lawDict);
@@ -65,9 +66,9 @@ template <int D> void SoilSolver<D>::readPhase(const Dictionary& phases) {
     dampingEndTime_ = soil.get<double>("dampingEndTime", allowed::nonNegative());
 }
 
-template <int D> void SoilSolver<D>::readSchemes(const Dictionary& schemes) {
+template <int D>
+void SoilSolver<D>::readSchemes(const Dictionary& schemes, const Dictionary& soil) {
     schemes_ = readCommonSchemes<D>(schemes);
-    Dictionary soil = schemes.sub("soil");
     Dictionary avDict = soil.sub("artificialViscosity");
     av_ = Registry<ArtificialViscosity>::instance().create(avDict)->coefficients();
     avName_ = avDict.get<std::string>("type");
@@ -100,7 +101,7 @@ void SoilSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary&
     const ShapeContext ctx{dx_, layers};
     grid_ = buildGrid<D>(geometry.sub("domain"), bcs, kernel_.supportRadius());
     buildSoilBlocks(geometry, ctx);
-    auto walls = buildWallSets<D>(geometry, bcs, ctx, grid_, {"soil"}, nextId_);
+    auto walls = buildWallSets<D>(geometry, bcs, ctx, grid_, {phaseName_}, nextId_);
     walls_ = std::move(walls.sets);
     wallInteraction_ = std::move(walls.interaction);
     wallBcNames_ = std::move(walls.bcNames);
@@ -132,9 +133,9 @@ void SoilSolver<D>::buildSoilBlocks(const Dictionary& geometry, const ShapeConte
     const YAML::Node geometryDefaults = Defaults::dictionary("geometry");
     for (const auto& block : geometry.list("blocks", geometryDefaults["blockEntry"])) {
         const auto phase = block.get<std::string>("phase");
-        if (phase != "soil")
-            block.fail("phase",
-                       fmt::format("unknown phase '{}'; phases of this case: soil", phase));
+        if (phase != phaseName_)
+            block.fail("phase", fmt::format("unknown phase '{}'; phases of this case: {}", phase,
+                                            phaseName_));
         auto pts = Registry<Shape<D>>::instance().create(block, "shape")->generate(ctx);
         const auto name = block.get<std::string>("name");
         if (pts.empty())
@@ -515,7 +516,7 @@ template <int D> std::size_t SoilSolver<D>::particleCount() const {
 }
 
 template <int D> std::vector<BlockCount> SoilSolver<D>::blocks() const {
-    std::vector<BlockCount> out{{soil_.name(), "phase soil", soil_.size()}};
+    std::vector<BlockCount> out{{soil_.name(), "phase " + phaseName_, soil_.size()}};
     for (const auto& b : blocks_) out.push_back({"  " + b.name, "geometry block", b.particles});
     for (std::size_t w = 0; w < walls_.size(); ++w)
         out.push_back({walls_[w].name(),
@@ -527,10 +528,10 @@ template <int D> std::vector<BlockCount> SoilSolver<D>::blocks() const {
 
 template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
     std::vector<std::string> out;
-    out.push_back(fmt::format("Scene: {}D, phases: soil (dry), wall sets: {}", D, walls_.size()));
-    out.push_back(
-        fmt::format("  soil: law {}; rho0 {} kg/m^3, sound speed sqrt(E/rho0) = {:.4g} m/s",
-                    law_->describe(), rho0_, soundSpeed_));
+    out.push_back(fmt::format("Scene: {}D, phases: {} (elastoPlastic, dry), wall sets: {}", D,
+                              phaseName_, walls_.size()));
+    out.push_back(fmt::format("  {}: law {}; rho0 {} kg/m^3, sound speed sqrt(E/rho0) = {:.4g} m/s",
+                              phaseName_, law_->describe(), rho0_, soundSpeed_));
     out.push_back(fmt::format("  dilatancy closure {}{}", dilatancyName_,
                               hasVolumeFraction_ ? fmt::format(", phi0 {}", phi0_) : ""));
     out.push_back(

@@ -8,6 +8,7 @@
 
 #include "boundaries/BoundaryCondition.h"
 #include "core/CellList.h"
+#include "io/Phases.h"
 #include "io/shapes/Shape.h"
 #include "models/densityDiffusion/DensityDiffusion.h"
 #include "models/dilatancy/Dilatancy.h"
@@ -63,7 +64,7 @@ void storeTensor(const std::array<double*, 6>& c, std::size_t i, const Tensor3& 
 template <int D> class SoilSolver final : public Solver, public IntegrationSystem<D> {
 public:
     using Mat = Eigen::Matrix<double, D, D>;
-    explicit SoilSolver(const Case& c);
+    SoilSolver(const Case& c, const PhaseDefinition& phase);
 
     double advance(double dtMax) override;
     void write(PvdCollection& pvd, double time, int index) const override;
@@ -98,8 +99,8 @@ private:
         std::string name;
         std::size_t particles;
     };
-    void readPhase(const Dictionary& phases);
-    void readSchemes(const Dictionary& schemes);
+    void readPhase(const Dictionary& soil);
+    void readSchemes(const Dictionary& schemes, const Dictionary& soil);
     void buildParticles(const Dictionary& geometry, const Dictionary& bcs);
     void buildSoilBlocks(const Dictionary& geometry, const ShapeContext& ctx);
     void initialStress(const Dictionary& block, std::size_t first, std::size_t last);
@@ -113,6 +114,7 @@ private:
     bool damping() const;
     void reportReducedStep(double dt, double dtMax);
 
+    std::string phaseName_;
     ParticleChecks checks_;
     CommonSchemes<D> schemes_;
     std::string dilatancyName_, avName_, stressName_, stressDiffusionName_;
@@ -132,7 +134,7 @@ private:
     double time_ = 0.0, lastDt_ = 0.0;
 
     Grid<D> grid_;
-    ParticleSet<D> soil_{"soil"};
+    ParticleSet<D> soil_;
     std::vector<ParticleSet<D>> walls_;
     std::vector<WallInteraction> wallInteraction_;
     std::vector<std::string> wallBcNames_;

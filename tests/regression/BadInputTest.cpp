@@ -39,8 +39,8 @@ std::vector<BrokenCase> corpus() {
          {"system/sphSchemes:", "kernel.type", "unknown kernel 'Wendland'",
           "did you mean 'WendlandC2'", "CubicSpline, WendlandC2"}},
         {"negativeDensity",
-         [](auto d) { set(d, "constant/phaseProperties", "water.rho0", "-1000"); },
-         {"constant/phaseProperties:", "water.rho0", "-1000", "> 0"}},
+         [](auto d) { set(d, "constant/phaseProperties", "phases.water.rho0", "-1000"); },
+         {"constant/phaseProperties:", "phases.water.rho0", "-1000", "> 0"}},
         {"cflOutOfRange",
          [](auto d) { set(d, "system/sphSchemes", "cfl", "1.5"); },
          {"system/sphSchemes:", "'cfl'", "(0, 1]"}},
@@ -80,6 +80,42 @@ std::vector<BrokenCase> corpus() {
         {"unknownPhase",
          [](auto d) { set(d, "constant/geometry", "blocks[0].phase", "soil"); },
          {"constant/geometry:", "blocks[0].phase", "unknown phase 'soil'", "water"}},
+        {"phasesInTheOldLayout",
+         [](auto d) {
+             test::writeFile(d, "constant/phaseProperties",
+                             "gravity: [0, -9.81]\nwater: {rho0: 1000, c0: 15}\n");
+         },
+         {"constant/phaseProperties:2:", "'water'", "listed by name under 'phases:'",
+          "material: weaklyCompressible", "caseReference.md, constant/phaseProperties"}},
+        {"phaseSchemesInTheOldLayout",
+         [](auto d) { set(d, "system/sphSchemes", "densityDiffusion", "{type: Fourtakas}"); },
+         {"system/sphSchemes:", "'densityDiffusion'", "phases.<name>"}},
+        {"unknownMaterial",
+         [](auto d) { set(d, "constant/phaseProperties", "phases.water.material", "fluid"); },
+         {"constant/phaseProperties:", "phases.water.material", "'fluid'",
+          "weaklyCompressible, elastoPlastic"}},
+        {"schemesOfAnUnknownPhase",
+         [](auto d) {
+             set(d, "system/sphSchemes", "phases", "{sand: {artificialViscosity: {type: none}}}");
+         },
+         {"system/sphSchemes:", "phases.sand", "no phase", "water"}},
+        {"noPhase",
+         [](auto d) { set(d, "constant/phaseProperties", "phases", "{}"); },
+         {"constant/phaseProperties:", "'phases'", "defines no phase", "elastoPlastic"}},
+        {"badPhaseName",
+         [](auto d) {
+             test::writeFile(d, "constant/phaseProperties",
+                             "gravity: [0, -9.81]\nphases:\n  'my water': "
+                             "{material: weaklyCompressible, rho0: 1000, c0: 15}\n");
+         },
+         {"constant/phaseProperties:", "'my water' is not a phase name", "letters, digits"}},
+        {"twoPhasesBeforeTheCoupling",
+         [](auto d) {
+             set(d, "constant/phaseProperties", "phases.soil",
+                 "{material: elastoPlastic, rho0: 2000, law: {type: linearElastic, E: 1e6, nu: "
+                 "0.3}}");
+         },
+         {"constant/phaseProperties:", "phases.soil", "water and soil", "coupling"}},
         {"unknownShape",
          [](auto d) { set(d, "constant/geometry", "blocks[0].shape", "circle"); },
          {"constant/geometry:", "unknown shape 'circle'", "box, tank"}},
@@ -166,7 +202,7 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(corpus()),
 
 TEST(BadInputApplication, ExitsOneWithMessageAndNoSignal) {
     auto dir = test::copyTutorial("damBreak2D", "bad_app");
-    test::setKey(dir, "constant/phaseProperties", "water.rho0", "-1");
+    test::setKey(dir, "constant/phaseProperties", "phases.water.rho0", "-1");
     std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir + " > " + dir +
                       "/out.txt 2>&1";
     int status = std::system(cmd.c_str());

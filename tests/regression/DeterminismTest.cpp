@@ -22,7 +22,7 @@ namespace {
 template <int D> test::FieldsById runWith(const std::string& dir, int threads, int steps) {
     test::useThreads(threads);
     Case c(dir);
-    FluidSolver<D> s(c);
+    FluidSolver<D> s(c, test::onlyPhase(c));
     for (int k = 0; k < steps; ++k) s.advance(std::numeric_limits<double>::infinity());
     test::useThreads(2);
     return test::fieldsById(s.fluid());

@@ -73,6 +73,29 @@ TEST(Output, PvdBlocksAndArraysReadBackWithVtk) {
     EXPECT_EQ(out.find('\r'), std::string::npos) << "no carriage returns off a terminal";
 }
 
+// A phase is named by the case: its blocks, its output block and its schemes use that name.
+TEST(Output, ThePhaseNameOfTheCaseNamesItsOutputBlock) {
+    auto dir = test::copyTutorial("damBreak2D", "phaseName");
+    for (const char* f : {"/constant/phaseProperties", "/system/sphSchemes"}) {
+        std::string text = readAll(dir + f);
+        const auto at = text.find("  water:");
+        ASSERT_NE(at, std::string::npos) << f;
+        std::ofstream(dir + f) << text.replace(at, 8, "  seawater:");
+    }
+    test::setKey(dir, "constant/geometry", "blocks[0].phase", "seawater");
+    test::setKey(dir, "system/sphSchemes", "phases.seawater.artificialViscosity",
+                 "{type: Monaghan, alpha: 0.2}");
+    const std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir +
+                            " -maxSteps 2 > " + dir + "/stdout.txt 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << readAll(dir + "/stdout.txt");
+    std::set<std::string> names;
+    for (const auto& e : readPvd(dir + "/VTK/phaseName.pvd")) names.insert(e.name);
+    EXPECT_EQ(names, (std::set<std::string>{"seawater", "walls"}));
+    const std::string log = readAll(dir + "/log.tfsphSolver");
+    EXPECT_NE(log.find("phases: seawater (weaklyCompressible)"), std::string::npos) << log;
+    EXPECT_NE(log.find("alpha 0.2"), std::string::npos) << "the phase's own schemes are read";
+}
+
 TEST(Output, ProgressLineIsRewrittenInPlaceOnATerminal) {
     if (std::system("command -v script > /dev/null") != 0) GTEST_SKIP() << "no script(1)";
     auto dir = test::copyTutorial("damBreak2D", "terminal");

@@ -153,7 +153,7 @@ std::string refusal(const std::string& dir, const std::string& file) {
 
 TEST(Restart, CheckpointOfAnotherCaseIsRefused) {
     auto w = writeCheckpoint("refuseCase");
-    test::setKey(w.dir, "constant/phaseProperties", "water.rho0", "998");
+    test::setKey(w.dir, "constant/phaseProperties", "phases.water.rho0", "998");
     auto m = refusal(w.dir, w.file);
     EXPECT_NE(m.find("refusing to restart"), std::string::npos) << m;
     EXPECT_NE(m.find("constant/phaseProperties differs"), std::string::npos) << m;

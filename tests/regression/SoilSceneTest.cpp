@@ -32,10 +32,10 @@ std::string collapse(const std::string& name) {
 }
 
 void withDilatancy(const std::string& dir, double phi0, bool inPotential) {
-    test::setKey(dir, "constant/phaseProperties", "soil.phi0", fmt::format("{}", phi0));
-    test::setKey(dir, "constant/phaseProperties", "soil.dilatancy",
+    test::setKey(dir, "constant/phaseProperties", "phases.soil.phi0", fmt::format("{}", phi0));
+    test::setKey(dir, "constant/phaseProperties", "phases.soil.dilatancy",
                  "{type: PailhaPouliquen, phiEq: 0.58}");
-    test::setKey(dir, "constant/phaseProperties", "soil.law.potentialFromClosure",
+    test::setKey(dir, "constant/phaseProperties", "phases.soil.law.potentialFromClosure",
                  inPotential ? "true" : "false");
 }
 
@@ -45,7 +45,7 @@ struct Outcome {
 
 Outcome run(const std::string& dir, double until) {
     Case c(dir);
-    SoilSolver<2> s(c);
+    SoilSolver<2> s(c, test::onlyPhase(c));
     double t = 0;
     while (t < until) t += s.advance(until - t);
     Outcome o{0, 1, 0, 1, -1};
@@ -95,9 +95,9 @@ TEST(SoilScene, SmoothFloorRunsOutFartherThanRough) {
 
 TEST(SoilScene, OutputArraysReadBack) {
     auto dir = collapse("soilOutput");
-    test::setKey(dir, "constant/phaseProperties", "soil.phi0", "0.6");
+    test::setKey(dir, "constant/phaseProperties", "phases.soil.phi0", "0.6");
     Case c(dir);
-    SoilSolver<2> s(c);
+    SoilSolver<2> s(c, test::onlyPhase(c));
     for (int k = 0; k < 200; ++k) s.advance(1.0);
     PvdCollection pvd(dir + "/VTK", "soilOutput");
     s.write(pvd, 0.1, 0);

@@ -29,12 +29,13 @@ std::string tensionCase(const std::string& name, const std::string& artificialSt
     test::writeFile(dir, "system/controlDict",
                     "application: tfsphSolver\nendTime: 0.1\nwriteInterval: 0.1\n");
     test::writeFile(dir, "system/sphSchemes",
-                    "soil:\n  artificialViscosity: {type: Monaghan, alpha: 0.1}\n"
-                    "  artificialStress: {type: " +
+                    "phases:\n  soil:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n"
+                    "    artificialStress: {type: " +
                         artificialStress + "}\n");
-    test::writeFile(dir, "constant/phaseProperties",
-                    "gravity: [0, 0]\nsoil:\n  rho0: 2000\n"
-                    "  law: {type: linearElastic, E: 1.0e7, nu: 0.3}\n");
+    test::writeFile(
+        dir, "constant/phaseProperties",
+        "gravity: [0, 0]\nphases:\n  soil:\n    material: elastoPlastic\n    rho0: 2000\n"
+        "    law: {type: linearElastic, E: 1.0e7, nu: 0.3}\n");
     test::writeFile(dir, "constant/geometry",
                     "dimension: 2\nparticleSpacing: 0.01\ndomain: {min: [0, 0], max: [0.3, 0.3]}\n"
                     "blocks:\n"
@@ -65,7 +66,7 @@ struct TensionResult {
 
 TensionResult runTension(const std::string& name, const std::string& artificialStress) {
     Case c(tensionCase(name, artificialStress));
-    SoilSolver<2> s(c);
+    SoilSolver<2> s(c, test::onlyPhase(c));
     double t = 0, closest = std::numeric_limits<double>::infinity();
     for (int k = 0; t < 0.1; ++k) {
         t += s.advance(0.1 - t);
@@ -97,14 +98,15 @@ std::string collapseCase(const std::string& name) {
 
 TEST(SoilStability, TimeStepAboveTheSoilCflLimitIsReduced) {
     auto dir = collapseCase("timeStepTooLarge");
-    SoilSolver<2> probe((Case(dir)));
+    const Case probeCase(dir);
+    SoilSolver<2> probe(probeCase, test::onlyPhase(probeCase));
     const double stable = probe.estimatedTimeStep();
     // cfl h / sqrt(E / rho0) is the acoustic limit the solver must respect
     EXPECT_NEAR(stable, 0.2 * probe.h() / std::sqrt(5.84e6 / 2040.0), 1e-12);
 
-    test::setKey(dir, "system/sphSchemes", "soil.timeStep", fmt::format("{}", 10 * stable));
+    test::setKey(dir, "system/sphSchemes", "phases.soil.timeStep", fmt::format("{}", 10 * stable));
     Case c(dir);
-    SoilSolver<2> s(c);
+    SoilSolver<2> s(c, test::onlyPhase(c));
     double vmax = 0;
     for (int k = 0; k < 300; ++k) {
         const double dt = s.advance(1.0);
@@ -115,9 +117,9 @@ TEST(SoilStability, TimeStepAboveTheSoilCflLimitIsReduced) {
     EXPECT_TRUE(std::isfinite(vmax));
     EXPECT_LT(vmax, 1.0);
 
-    test::setKey(dir, "system/sphSchemes", "soil.timeStep", fmt::format("{}", 0.5 * stable));
+    test::setKey(dir, "system/sphSchemes", "phases.soil.timeStep", fmt::format("{}", 0.5 * stable));
     Case c2(dir);
-    SoilSolver<2> s2(c2);
+    SoilSolver<2> s2(c2, test::onlyPhase(c2));
     for (int k = 0; k < 50; ++k) EXPECT_DOUBLE_EQ(s2.advance(1.0), 0.5 * stable);
     EXPECT_EQ(s2.reducedSteps(), 0);
 }
@@ -125,7 +127,7 @@ TEST(SoilStability, TimeStepAboveTheSoilCflLimitIsReduced) {
 test::FieldsById soilAfter(const std::string& dir, int threads, int steps) {
     test::useThreads(threads);
     Case c(dir);
-    SoilSolver<2> s(c);
+    SoilSolver<2> s(c, test::onlyPhase(c));
     for (int k = 0; k < steps; ++k) s.advance(1.0);
     test::useThreads(2);
     return test::fieldsById(s.soil());

@@ -24,13 +24,15 @@ std::string cutCase(const std::string& name, double H) {
     test::writeFile(dir, "system/controlDict",
                     "application: tfsphSolver\nendTime: 0.6\nwriteInterval: 0.6\n");
     test::writeFile(dir, "system/sphSchemes",
-                    "soil:\n  artificialViscosity: {type: Monaghan, alpha: 0.1}\n"
-                    "  artificialStress: {type: MonaghanGray}\n");
-    test::writeFile(dir, "constant/phaseProperties",
-                    fmt::format("gravity: [0, -9.81]\nsoil:\n  rho0: {}\n  law: {{type: "
-                                "DruckerPragerNonAssociated, E: 5.0e6, nu: 0.3, frictionAngle: 0, "
-                                "cohesion: {}}}\n",
-                                kRho, kCohesion));
+                    "phases:\n  soil:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n"
+                    "    artificialStress: {type: MonaghanGray}\n");
+    test::writeFile(
+        dir, "constant/phaseProperties",
+        fmt::format("gravity: [0, -9.81]\nphases:\n  soil:\n    material: elastoPlastic\n"
+                    "    rho0: {}\n    law: {{type: "
+                    "DruckerPragerNonAssociated, E: 5.0e6, nu: 0.3, frictionAngle: 0, "
+                    "cohesion: {}}}\n",
+                    kRho, kCohesion));
     test::writeFile(dir, "constant/geometry",
                     fmt::format("dimension: 2\nparticleSpacing: {}\n"
                                 "domain: {{min: [-0.1, -0.1], max: [2.5, {}]}}\n"
@@ -49,7 +51,7 @@ struct CutResult {
 
 CutResult runCut(const std::string& name, double H) {
     Case c(cutCase(name, H));
-    SoilSolver<2> s(c);
+    SoilSolver<2> s(c, test::onlyPhase(c));
     double t = 0;
     while (t < 0.6) t += s.advance(0.6 - t);
     CutResult r{0, 0, 0};

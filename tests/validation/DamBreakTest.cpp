@@ -23,7 +23,7 @@ FrontScore runDamBreak(const std::string& kernel, int perA) {
     test::setKey(dir, "constant/geometry", "particleSpacing", std::to_string(a / perA));
     test::setKey(dir, "system/sphSchemes", "kernel.type", kernel);
     Case c(dir);
-    FluidSolver<2> s(c);
+    FluidSolver<2> s(c, test::onlyPhase(c));
     std::vector<double> t{0.0}, xf;
     auto front = [&] {
         double m = 0;

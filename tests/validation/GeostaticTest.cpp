@@ -32,11 +32,13 @@ std::string geostaticCase(int D) {
     test::writeFile(dir, "system/controlDict",
                     "application: tfsphSolver\nendTime: 0.5\nwriteInterval: 0.5\n");
     test::writeFile(dir, "system/sphSchemes",
-                    "soil:\n  artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
-    test::writeFile(dir, "constant/phaseProperties",
-                    fmt::format("gravity: [0, -9.81{}]\nsoil:\n  rho0: {}\n  dampingCoefficient: "
-                                "50\n  law: {{type: linearElastic, E: 1.0e7, nu: {}}}\n",
-                                D == 3 ? ", 0" : "", kRho, kNu));
+                    "phases:\n  soil:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
+    test::writeFile(
+        dir, "constant/phaseProperties",
+        fmt::format("gravity: [0, -9.81{}]\nphases:\n  soil:\n    material: elastoPlastic\n"
+                    "    rho0: {}\n    dampingCoefficient: 50\n"
+                    "    law: {{type: linearElastic, E: 1.0e7, nu: {}}}\n",
+                    D == 3 ? ", 0" : "", kRho, kNu));
     auto at = [&](double y, double w) {
         return D == 2 ? fmt::format("[{}, {}]", w, y) : fmt::format("[{}, {}, {}]", w, y, w);
     };
@@ -55,7 +57,7 @@ std::string geostaticCase(int D) {
 
 template <int D> void checkGeostatic() {
     Case c(geostaticCase(D));
-    SoilSolver<D> s(c);
+    SoilSolver<D> s(c, test::onlyPhase(c));
     double t = 0;
     while (t < 0.5) t += s.advance(0.5 - t);
     const auto& soil = s.soil();
@@ -94,12 +96,14 @@ std::string drySandColumn(const std::string& name, const std::string& geostatic)
     test::writeFile(dir, "system/controlDict",
                     "application: tfsphSolver\nendTime: 0.2\nwriteInterval: 0.2\n");
     test::writeFile(dir, "system/sphSchemes",
-                    "soil:\n  artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
-    test::writeFile(dir, "constant/phaseProperties",
-                    fmt::format("gravity: [0, -9.81]\nsoil:\n  rho0: {}\n  law: {{type: "
-                                "DruckerPragerNonAssociated, E: 1.0e7, nu: {}, frictionAngle: 30, "
-                                "cohesion: 0, dilatancyAngle: 0}}\n",
-                                kRho, kNu));
+                    "phases:\n  soil:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
+    test::writeFile(
+        dir, "constant/phaseProperties",
+        fmt::format("gravity: [0, -9.81]\nphases:\n  soil:\n    material: elastoPlastic\n"
+                    "    rho0: {}\n    law: {{type: "
+                    "DruckerPragerNonAssociated, E: 1.0e7, nu: {}, frictionAngle: 30, "
+                    "cohesion: 0, dilatancyAngle: 0}}\n",
+                    kRho, kNu));
     test::writeFile(dir, "constant/geometry",
                     fmt::format("dimension: 2\nparticleSpacing: 0.025\ndomain: {{min: [0, -0.2], "
                                 "max: [0.25, 0.6]}}\nblocks:\n  - {{name: column, phase: soil, "
@@ -133,12 +137,12 @@ std::pair<double, double> geostaticErrors(const SoilSolver<2>& s, double K0) {
 TEST(Geostatic, GeostaticStartIsInEquilibrium) {
     constexpr double K0 = 0.5, scale = kRho * kG * kH; // Jaky: 1 - sin 30 deg
     Case geostatic(drySandColumn("geostaticStart", ", geostatic: {K0: 0.5}"));
-    SoilSolver<2> s(geostatic);
+    SoilSolver<2> s(geostatic, test::onlyPhase(geostatic));
     const auto [vertical0, lateral0] = geostaticErrors(s, K0);
     EXPECT_LE(vertical0, 1e-9 * scale);
     EXPECT_LE(lateral0, 1e-9 * scale);
     Case zero(drySandColumn("zeroStart", ""));
-    SoilSolver<2> z(zero);
+    SoilSolver<2> z(zero, test::onlyPhase(zero));
     double t = 0, tz = 0, vmax = 0, vmaxZero = 0;
     while (t < 0.2) {
         t += s.advance(0.2 - t);
@@ -161,7 +165,7 @@ TEST(Geostatic, GeostaticStartNeedsGravity) {
     test::setKey(dir, "constant/phaseProperties", "gravity", "[0, 0]");
     Case c(dir);
     try {
-        SoilSolver<2> s(c);
+        SoilSolver<2> s(c, test::onlyPhase(c));
         FAIL() << "a geostatic start without gravity was accepted";
     } catch (const InputError& e) {
         const std::string what = e.what();

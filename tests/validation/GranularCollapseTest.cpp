@@ -34,7 +34,7 @@ const Deposit& deposit() {
         auto dir = test::copyTutorial("granularCollapse2D", "granularCollapse");
         test::setKey(dir, "constant/geometry", "particleSpacing", "0.005");
         Case c(dir);
-        SoilSolver<2> s(c);
+        SoilSolver<2> s(c, test::onlyPhase(c));
         Deposit out{};
         out.dx = s.dx();
         out.particles0 = s.soil().size();
@@ -71,7 +71,9 @@ TEST(GranularCollapse, HeightAtWallSurfaceAndMass) {
     EXPECT_GT(d.toe, 0.3) << "the column did not collapse";
 }
 
-TEST(GranularCollapse, DISABLED_AtRestByOneSecond) { EXPECT_LT(deposit().vmax, 1e-3); }
+TEST(GranularCollapse, DISABLED_AtRestByOneSecond) {
+    EXPECT_LT(deposit().vmax, 1e-3);
+}
 
 TEST(GranularCollapse, DISABLED_ToeWithinTheBui2008Band) {
     EXPECT_GE(deposit().toe, 0.30);

@@ -29,7 +29,7 @@ template <int D> double surfaceHeight(const FluidSolver<D>& s) {
 template <int D>
 void checkHydrostatic(const std::string& caseDir, double H, double width, long steps) {
     Case c(caseDir);
-    FluidSolver<D> s(c);
+    FluidSolver<D> s(c, test::onlyPhase(c));
     const double dx = s.dx(), h = s.h(), g = 9.81, rho0 = 1000.0;
     double surfaceMid = 0;
     std::map<long, std::pair<double, int>> layers;
@@ -99,9 +99,10 @@ TEST(HydrostaticTank, Pressure3DMatchesRhoGH) {
     auto dir = test::scratchDir("hydrostatic3D");
     test::writeFile(dir, "system/controlDict", "endTime: 1\nwriteInterval: 0.1\n");
     test::writeFile(dir, "system/sphSchemes",
-                    "artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
+                    "phases: {water: {artificialViscosity: {type: Monaghan, alpha: 0.1}}}\n");
     test::writeFile(dir, "constant/phaseProperties",
-                    "gravity: [0, 0, -9.81]\nwater: {rho0: 1000, c0: 15}\n");
+                    "gravity: [0, 0, -9.81]\n"
+                    "phases: {water: {material: weaklyCompressible, rho0: 1000, c0: 15}}\n");
     test::writeFile(dir, "constant/geometry",
                     "dimension: 3\nparticleSpacing: 0.025\n"
                     "domain: {min: [-0.1, -0.1, -0.1], max: [0.3, 0.3, 0.4]}\n"

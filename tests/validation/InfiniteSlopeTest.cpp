@@ -33,9 +33,10 @@ std::string slopeCase(double betaDeg) {
                     "application: tfsphSolver\nendTime: 0.5\nwriteInterval: 0.5\n");
     test::writeFile(dir, "system/sphSchemes",
                     "kernel: {type: WendlandC2}\nhdx: 1.5\ntimeIntegration: {type: Symplectic}\n"
-                    "soil:\n  artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
+                    "phases:\n  soil:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
     test::writeFile(dir, "constant/phaseProperties",
-                    fmt::format("gravity: [{}, {}]\nsoil:\n  rho0: 2040\n  law: {{type: "
+                    fmt::format("gravity: [{}, {}]\nphases:\n  soil:\n    material: elastoPlastic\n"
+                                "    rho0: 2040\n    law: {{type: "
                                 "DruckerPragerNonAssociated, E: 5.84e6, nu: 0.3, frictionAngle: "
                                 "19.8, cohesion: 0, dilatancyAngle: 0}}\n",
                                 kG * std::sin(beta), -kG * std::cos(beta)));
@@ -55,7 +56,7 @@ struct SlopeState {
 
 SlopeState runSlope(double betaDeg) {
     Case c(slopeCase(betaDeg));
-    SoilSolver<2> s(c);
+    SoilSolver<2> s(c, test::onlyPhase(c));
     double t = 0;
     while (t < kEnd) t += s.advance(kEnd - t);
     SlopeState out{0, 0};

@@ -44,7 +44,7 @@ std::vector<double> profileErrors(int across, const std::vector<double>& times) 
     test::setKey(dir, "constant/geometry", "walls[1].max",
                  fmt::format("[5.0e-4, {:.10g}]", L + 3 * dx));
     Case c(dir);
-    FluidSolver<2> s(c);
+    FluidSolver<2> s(c, test::onlyPhase(c));
     std::vector<double> errors;
     double time = 0.0;
     for (double target : times) {
