@@ -10,8 +10,8 @@ For each (case, dp, integrator, threads) it runs tfsphSolver -maxSteps STEPS REP
 fresh process each; the repeats of all configurations and builds interleaved, so that load
 from other processes spreads over all of them) and reports the median particle-steps/s
 (steps x N / the solver's time-loop wall time), ns per particle-step split by phase (the
-solver's own timers, TFSPH_PHASE_TIMES: neighbour lists, wall loop, fluid loop, integration,
-output), peak RSS and memory per particle (RSS slope between the two smallest resolutions), and
+solver's own timers, TFSPH_PHASE_TIMES: neighbour lists, wall loop, fluid loop, the soil's
+pair loop and law, integration, output), peak RSS and memory per particle (RSS slope between the two smallest resolutions), and
 the CPUs other processes kept busy during the run. Rows go to a CSV (--csv); --markdown
 writes the summary table. benchmarks/baseline.csv holds the numbers of the commit that
 introduced this harness: the summary quotes the ratio to it where the configuration matches.
@@ -31,7 +31,10 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 # Phases of the time loop (they add up to the loop's time); output (VTK writes) is timed per
 # write, since the speed runs write only outside the timed loop (t = 0 and the last step).
-PHASES = ("neighbours", "wallLoop", "fluidLoop", "integration")
+# The water reports wallLoop and fluidLoop, the soil wallLoop (the walls' stress), soilLoop (its
+# pair sums) and soilLaw (the stress rates); a phase a solver lacks is 0 (nan for a build that
+# wrote no phase times).
+PHASES = ("neighbours", "wallLoop", "fluidLoop", "soilLoop", "soilLaw", "integration")
 
 # name -> (case directory, default dp values [m])
 CASES = {
@@ -39,6 +42,8 @@ CASES = {
     "damBreak2D": (ROOT / "tutorials" / "damBreak2D", "0.00142875"),
     "damBreak3D": (ROOT / "tutorials" / "damBreak3D", None),
     "periodicBox3D": (HERE / "periodicBox3D", None),
+    # dry soil (Bui et al. 2008 column collapse), its own Symplectic: --integrator Symplectic
+    "granularCollapse2D": (ROOT / "tutorials" / "granularCollapse2D", "0.002"),
 }
 
 

@@ -63,36 +63,16 @@ void FluidSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary
     kernel_ = KernelTable(*schemes_.kernel, schemes_.hdx * dx_, D);
     const int layers = static_cast<int>(std::ceil(kernel_.supportRadius() / dx_ - 1e-9));
     const ShapeContext ctx{dx_, layers};
-    buildGrid(geometry.sub("domain"), bcs);
+    grid_ = buildGrid<D>(geometry.sub("domain"), bcs, kernel_.supportRadius());
     fluidBlocks_ = buildFluidBlocks(geometry, ctx);
     buildWalls(geometry, bcs, ctx);
     initialiseDensityAndMass(fluidBlocks_);
     maxMu_.assign(fluid_.size(), 0.0);
     checkParticles();
     checkOverlap<D>(grid_, fluid_, walls_, dx_);
-}
-
-/// Skin of the neighbour lists, as a fraction of the kernel support: lists of (1.1)^D more
-/// entries, rebuilt every ~10 steps at the CFL limit (a particle moves < 0.2 % of the support
-/// per step at cfl 0.2 and c0 = 10 |v|max).
-constexpr double kSkinFraction = 0.1;
-
-template <int D> void FluidSolver<D>::buildGrid(const Dictionary& domain, const Dictionary& bcs) {
-    const std::array<bool, D> periodic = periodicAxes<D>(bcs);
-    // Cells one support plus the neighbour lists' skin wide, so that the 3^D cells around a
-    // particle hold every pair a list must keep; a periodic axis too short for 3 such cells
-    // keeps support-wide cells and the skin shrinks to what the cells allow (down to 0: lists
-    // rebuilt at every rate evaluation).
-    const double support = kernel_.supportRadius(), wide = (1.0 + kSkinFraction) * support;
-    const Vec<D> lo = domain.getVec<D>("min"), hi = domain.getVec<D>("max");
-    bool fits = true;
-    for (int d = 0; d < D; ++d)
-        fits = fits && (!periodic[d] || std::floor((hi[d] - lo[d]) / wide) >= 3);
-    grid_ = Grid<D>(lo, hi, fits ? wide : support, periodic);
-    skin_ = kSkinFraction * support;
-    for (int d = 0; d < D; ++d)
-        if (grid_.count(d) > 1) skin_ = std::min(skin_, grid_.cellSize(d) - support);
-    skin_ = std::max(skin_, 0.0);
+    std::vector<ParticleSet<D>*> fixed;
+    for (auto& w : walls_) fixed.push_back(&w);
+    lists_.attach(grid_, kernel_.supportRadius(), {&fluid_}, fixed, true);
 }
 
 template <int D>
@@ -135,7 +115,6 @@ void FluidSolver<D>::buildWalls(const Dictionary& geometry, const Dictionary& bc
         addFields(w);
         w.addVector("noSlipVelocity");
     }
-    wallCells_.resize(walls_.size());
 }
 
 template <int D>
@@ -182,7 +161,7 @@ template <int D> std::vector<IntegratedSet<D>> FluidSolver<D>::integratedSets() 
 template <int D> void FluidSolver<D>::computeRates() {
     {
         ScopedPhase t(times_, Phase::neighbours);
-        if (neighbourListsStale()) buildNeighbourLists();
+        lists_.update();
         copyPairFields(fluid_, nullptr, fluidPair_);
     }
     {
@@ -211,40 +190,6 @@ template <int D> void FluidSolver<D>::computeRates() {
         fluidRates<false, false, true>();
     else
         fluidRates<false, false, false>();
-}
-
-template <int D> bool FluidSolver<D>::neighbourListsStale() const {
-    const auto& x = fluid_.position();
-    if (xAtBuild_.size() != x.size() || wallLists_.size() != walls_.size()) return true;
-    for (std::size_t w = 0; w < walls_.size(); ++w)
-        if (wallLists_[w].queries() != walls_[w].size()) return true;
-    double moved2 = 0.0;
-    const auto n = static_cast<std::ptrdiff_t>(x.size());
-#pragma omp parallel for schedule(static) reduction(max : moved2)
-    for (std::ptrdiff_t i = 0; i < n; ++i)
-        moved2 = std::max(moved2, (x[i] - xAtBuild_[i]).squaredNorm());
-    // A fluid pair's distance changes by at most twice the largest displacement.
-    return 4.0 * moved2 >= skin_ * skin_;
-}
-
-template <int D> void FluidSolver<D>::buildNeighbourLists() {
-    fluidCells_.build(grid_, fluid_);
-    for (std::size_t w = 0; w < walls_.size(); ++w) wallCells_[w].build(grid_, walls_[w]);
-    const auto& x = fluid_.position();
-    xAtBuild_ = x;
-    const double radius = kernel_.supportRadius() + skin_, r2 = radius * radius;
-    auto fluidAt = [&](std::size_t i) -> const Vec<D>& { return x[i]; };
-    fluidList_.build<D>(x.size(), fluidAt, fluidCells_, x.data(), r2);
-    fluidWallLists_.resize(walls_.size());
-    wallLists_.resize(walls_.size());
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-        const auto& wx = walls_[w].position();
-        fluidWallLists_[w].build<D>(x.size(), fluidAt, wallCells_[w], wx.data(), r2);
-        wallLists_[w].build<D>(
-            wx.size(), [&](std::size_t i) -> const Vec<D>& { return wx[i]; }, fluidCells_, x.data(),
-            r2);
-    }
-    ++listBuilds_;
 }
 
 template <int D>
@@ -331,13 +276,13 @@ void FluidSolver<D>::fluidParticleRates(std::size_t i, const PairConstants<D>& k
     pi.rho = f.rho[i], pi.drho = f.drho[i], pi.pr = f.pr[i], pi.c = f.c[i];
     auto run = [&](auto per) {
         constexpr bool PER = decltype(per)::value;
-        fluidNeighbours<D, AV, LAM, DIFF, PER>(pi, f, fluidList_.begin(i), fluidList_.size(i), k,
-                                               sums);
+        const auto& own = lists_(0, 0);
+        fluidNeighbours<D, AV, LAM, DIFF, PER>(pi, f, own.begin(i), own.size(i), k, sums);
         // Wall neighbours: no diffusion; artificial viscosity if it acts on walls; the laminar
         // term against the no-slip velocity (E8), or none (free slip).
         for (std::size_t w = 0; w < walls_.size(); ++w)
             dispatch2(AV && av_.walls, LAM && wallInteraction_[w].noSlip, [&](auto avw, auto lamw) {
-                const auto& list = fluidWallLists_[w];
+                const auto& list = lists_(0, 1 + w);
                 fluidNeighbours<D, decltype(avw)::value, decltype(lamw)::value, false, PER>(
                     pi, wallPair_[w], list.begin(i), list.size(i), k, sums);
             });
@@ -362,8 +307,9 @@ template <int D> void FluidSolver<D>::wallRates(std::size_t w) {
         std::array<float, D> vi;
         for (int d = 0; d < D; ++d) xi[d] = x[i][d], vi[d] = static_cast<float>(v[i][d]);
         WallSums<D> sums;
-        const auto* js = wallLists_[w].begin(i);
-        const std::size_t m = wallLists_[w].size(i);
+        const auto& list = lists_(1 + w, 0);
+        const auto* js = list.begin(i);
+        const std::size_t m = list.size(i);
         if (k.periodic)
             wallNeighbours<D, true>(xi, vi, fluidPair_, js, m, k, sums);
         else
@@ -523,16 +469,7 @@ template <int D> void FluidSolver<D>::saveState(CheckpointWriter& out) const {
     for (const auto& w : walls_) out.set(w);
     out.integer("FluidSolver.nextId", nextId_);
     schemes_.integrator->saveState(out);
-    std::vector<double> built;
-    for (const auto& x : xAtBuild_) built.insert(built.end(), x.data(), x.data() + D);
-    out.array("FluidSolver.positionsAtListBuild", built);
-    out.integer("FluidSolver.listBuilds", listBuilds_);
-    fluidList_.save(out, "FluidSolver.fluidList");
-    out.integer("FluidSolver.wallLists", static_cast<long>(wallLists_.size()));
-    for (std::size_t w = 0; w < wallLists_.size(); ++w) {
-        fluidWallLists_[w].save(out, fmt::format("FluidSolver.fluidWallList{}", w));
-        wallLists_[w].save(out, fmt::format("FluidSolver.wallList{}", w));
-    }
+    lists_.save(out, "FluidSolver.neighbourLists");
 }
 
 template <int D> void FluidSolver<D>::loadState(CheckpointReader& in) {
@@ -540,19 +477,7 @@ template <int D> void FluidSolver<D>::loadState(CheckpointReader& in) {
     for (auto& w : walls_) in.set(w);
     nextId_ = in.integer("FluidSolver.nextId");
     schemes_.integrator->loadState(in);
-    const auto built = in.array<double>("FluidSolver.positionsAtListBuild");
-    xAtBuild_.resize(built.size() / D);
-    for (std::size_t i = 0; i < xAtBuild_.size(); ++i)
-        for (int d = 0; d < D; ++d) xAtBuild_[i][d] = built[D * i + d];
-    listBuilds_ = in.integer("FluidSolver.listBuilds");
-    fluidList_.load(in, "FluidSolver.fluidList");
-    const auto lists = static_cast<std::size_t>(in.integer("FluidSolver.wallLists"));
-    fluidWallLists_.resize(lists);
-    wallLists_.resize(lists);
-    for (std::size_t w = 0; w < lists; ++w) {
-        fluidWallLists_[w].load(in, fmt::format("FluidSolver.fluidWallList{}", w));
-        wallLists_[w].load(in, fmt::format("FluidSolver.wallList{}", w));
-    }
+    lists_.load(in, "FluidSolver.neighbourLists");
 }
 
 template <int D> std::string FluidSolver<D>::timeStepLimit() const {

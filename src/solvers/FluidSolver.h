@@ -13,6 +13,7 @@
 #include "models/integrators/Integrator.h"
 #include "models/kernels/KernelTable.h"
 #include "models/viscosity/ArtificialViscosity.h"
+#include "solvers/NeighbourLists.h"
 #include "solvers/PairLoop.h"
 #include "solvers/ParticleChecks.h"
 #include "solvers/PhaseTimes.h"
@@ -52,7 +53,7 @@ public:
     const PhaseTimes& phaseTimes() const { return times_; }
     /// Call after replacing or reordering particles from outside (a restart): the neighbour
     /// lists notice moved fluid particles by themselves, not reordered or replaced walls.
-    void invalidateNeighbourLists() { xAtBuild_.clear(); }
+    void invalidateNeighbourLists() { lists_.invalidate(); }
     double h() const { return kernel_.h(); }
     double dx() const { return dx_; }
 
@@ -65,13 +66,10 @@ private:
         bool hydrostatic;
     };
     void buildParticles(const Dictionary& geometry, const Dictionary& bcs);
-    void buildGrid(const Dictionary& domain, const Dictionary& bcs);
     std::vector<FluidBlock> buildFluidBlocks(const Dictionary& geometry, const ShapeContext& ctx);
     void buildWalls(const Dictionary& geometry, const Dictionary& bcs, const ShapeContext& ctx);
     void initialiseDensityAndMass(const std::vector<FluidBlock>& blocks);
     void addFields(ParticleSet<D>& set);
-    bool neighbourListsStale() const;
-    void buildNeighbourLists();
     void copyPairFields(const ParticleSet<D>& set, const char* lamVelocity, PairFields<D>& out);
     PairConstants<D> pairConstants() const;
     template <bool AV, bool LAM, bool DIFF> void fluidRates();
@@ -99,15 +97,10 @@ private:
     std::vector<FluidBlock> fluidBlocks_;
     std::vector<WallInteraction> wallInteraction_;
     std::vector<std::string> wallBcNames_;
-    CellList<D> fluidCells_;
-    std::vector<CellList<D>> wallCells_;
     Index nextId_ = 0;
     std::vector<double> maxMu_; ///< per fluid particle: max |h v.x/(r^2+eta^2)|, for the CFL
-    NeighbourList fluidList_;   ///< fluid-fluid pairs within support + skin
-    std::vector<NeighbourList> fluidWallLists_, wallLists_; ///< fluid-wall, wall-fluid pairs
-    std::vector<Vec<D>> xAtBuild_; ///< fluid positions when the lists were built
-    double skin_ = 0.0;            ///< list radius - support; the cells are at least this wide
-    long listBuilds_ = 0;
+    /// Sets: 0 the fluid, 1 + w wall set w; pairs (0, 0), (0, 1 + w) and (1 + w, 0).
+    NeighbourLists<D> lists_;
     PairFields<D> fluidPair_; ///< the pair loops' copies, refreshed at every rate evaluation
     std::vector<PairFields<D>> wallPair_;
     mutable PhaseTimes times_;

@@ -1,6 +1,7 @@
 #pragma once
-// Verlet neighbour lists with a skin: for each particle of a query set, the particles of a
-// target set closer than support + skin, found through the target's cell list. A list stays
+// One Verlet neighbour list with a skin: for each particle of a query set, the particles of a
+// target set closer than support + skin, found through the target's cell list (NeighbourLists.h
+// keeps one per ordered pair of sets of a scene, with the skin and the rebuild rule). A list stays
 // valid while no particle has moved more than skin / 2 since it was built, so the cell sort and
 // the candidate tests (about 3x more candidates than neighbours) run once every several steps
 // instead of at every rate evaluation. Compressed rows: the neighbours of query i are
@@ -18,16 +19,19 @@ namespace tfsph {
 class NeighbourList {
 public:
     /// Rebuilds the lists of `n` query points q(i) (a Vec<D>) against `cells`, whose target
-    /// positions are x (the sorted set), keeping pairs closer than sqrt(radius2).
+    /// positions are x (the sorted set), keeping pairs closer than sqrt(radius2); with
+    /// `skipSelf` (query and target are one set) a particle is not its own neighbour.
     template <int D, class Q>
-    void build(std::size_t n, Q&& q, const CellList<D>& cells, const Vec<D>* x, double radius2) {
+    void build(std::size_t n, Q&& q, const CellList<D>& cells, const Vec<D>* x, double radius2,
+               bool skipSelf = false) {
         count_.assign(n + 1, 0);
         const auto m = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t i = 0; i < m; ++i) {
             std::uint32_t c = 0;
-            cells.forCandidates(q(i), x,
-                                [&](std::size_t, const Vec<D>&, double r2) { c += r2 < radius2; });
+            cells.forCandidates(q(i), x, [&](std::size_t j, const Vec<D>&, double r2) {
+                c += r2 < radius2 && !(skipSelf && j == static_cast<std::size_t>(i));
+            });
             count_[i + 1] = c;
         }
         for (std::size_t i = 0; i < n; ++i) count_[i + 1] += count_[i];
@@ -36,7 +40,8 @@ public:
         for (std::ptrdiff_t i = 0; i < m; ++i) {
             std::uint32_t* out = j_.data() + count_[i];
             cells.forCandidates(q(i), x, [&](std::size_t j, const Vec<D>&, double r2) {
-                if (r2 < radius2) *out++ = static_cast<std::uint32_t>(j);
+                if (r2 < radius2 && !(skipSelf && j == static_cast<std::size_t>(i)))
+                    *out++ = static_cast<std::uint32_t>(j);
             });
         }
     }

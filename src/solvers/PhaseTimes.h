@@ -1,8 +1,11 @@
 #pragma once
-// Wall-clock time of each phase of a solver's steps (neighbour search, pair loops, integration,
-// output). The clock is read a few times per rate evaluation, never per pair, so the timers
-// are always on; a benchmark collects the totals by setting TFSPH_PHASE_TIMES=<file>, to which
-// the solver appends one CSV line per phase when it is destroyed.
+// Wall-clock time of each phase of a solver's steps (neighbour lists, pair loops, the soil's
+// constitutive law, integration, output). Each solver reports the phases it has: the water's wall
+// and fluid loops, the soil's wall loop (the walls' Adami stress and mirrored velocity), soil
+// loop (per-particle terms and the soil-soil and soil-wall sums) and law (stress rates). The clock
+// is read a few times per rate evaluation, never per pair, so the timers are always on; a benchmark
+// collects the totals by setting TFSPH_PHASE_TIMES=<file>, to which the solver appends one CSV line
+// per phase when it is destroyed.
 
 #include <array>
 #include <chrono>
@@ -10,12 +13,12 @@
 
 namespace tfsph {
 
-enum class Phase { neighbours, wallLoop, fluidLoop, integration, output };
+enum class Phase { neighbours, wallLoop, fluidLoop, soilLoop, soilLaw, integration, output };
 
 class PhaseTimes {
 public:
     using Clock = std::chrono::steady_clock;
-    static constexpr int count = 5;
+    static constexpr int count = 7;
 
     void add(Phase p, Clock::time_point since) {
         add(p, std::chrono::duration<double>(Clock::now() - since).count());

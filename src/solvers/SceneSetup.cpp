@@ -1,5 +1,7 @@
 #include "solvers/SceneSetup.h"
 
+#include "solvers/NeighbourLists.h"
+
 #include "core/Registry.h"
 
 #include <algorithm>
@@ -43,7 +45,8 @@ template <int D> std::array<bool, D> periodicAxes(const Dictionary& bcs) {
 
 template <int D>
 Grid<D> buildGrid(const Dictionary& domain, const Dictionary& bcs, double support) {
-    return Grid<D>(domain.getVec<D>("min"), domain.getVec<D>("max"), support, periodicAxes<D>(bcs));
+    const Vec<D> lo = domain.getVec<D>("min"), hi = domain.getVec<D>("max");
+    return NeighbourLists<D>::cellGrid(lo, hi, support, periodicAxes<D>(bcs));
 }
 
 template <int D>

@@ -33,7 +33,8 @@ template <int D> CommonSchemes<D> readCommonSchemes(const Dictionary& schemes);
 template <int D> std::array<bool, D> periodicAxes(const Dictionary& bcs);
 
 /// The cell grid of constant/geometry's `domain` with the periodic axes of
-/// constant/boundaryConditions.
+/// constant/boundaryConditions, its cells one kernel support plus the neighbour lists' skin wide
+/// (NeighbourLists<D>::cellGrid).
 template <int D> Grid<D> buildGrid(const Dictionary& domain, const Dictionary& bcs, double support);
 
 /// The free surface of particles first..last of `x` for hydrostatic and geostatic starts: half a

@@ -114,10 +114,11 @@ void SoilSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary&
     }
     checkParticles();
     checkOverlap<D>(grid_, soil_, walls_, dx_);
-    // Walls are fixed: sorted by cell once.
-    wallCells_.resize(walls_.size());
+    // Walls are fixed: the lists sort them by cell once, here.
     wallStressOverRho2_.resize(walls_.size());
-    for (std::size_t w = 0; w < walls_.size(); ++w) wallCells_[w].build(grid_, walls_[w]);
+    std::vector<ParticleSet<D>*> fixed;
+    for (auto& w : walls_) fixed.push_back(&w);
+    lists_.attach(grid_, kernel_.supportRadius(), {&soil_}, fixed, false);
 }
 
 template <int D>
@@ -213,12 +214,65 @@ template <int D> std::vector<IntegratedSet<D>> SoilSolver<D>::integratedSets() {
 }
 
 template <int D> void SoilSolver<D>::computeRates() {
-    soilCells_.build(grid_, soil_);
-    prepareParticleTerms();
-    for (std::size_t w = 0; w < walls_.size(); ++w) wallStress(w);
-    soilRates();
+    bool periodic = false;
+    for (int d = 0; d < D; ++d) periodic = periodic || grid_.periodic(d);
+    {
+        ScopedPhase t(times_, Phase::neighbours);
+        lists_.update();
+    }
+    {
+        ScopedPhase t(times_, Phase::wallLoop);
+        for (std::size_t w = 0; w < walls_.size(); ++w)
+            periodic ? wallStress<true>(w) : wallStress<false>(w);
+    }
+    {
+        ScopedPhase t(times_, Phase::soilLoop);
+        prepareParticleTerms();
+        periodic ? soilRates<true>() : soilRates<false>();
+    }
+    ScopedPhase t(times_, Phase::soilLaw);
     constitutiveRates();
 }
+
+namespace {
+
+/// The nearest periodic image of x_j seen from x_i, as x_i - (x_j + shift) with the shift of
+/// the cell search (+-L along a periodic axis where the pair is farther apart than L/2), so a
+/// pair gives the same bits as through CellList::forCandidates. Compiled out (PER = false) in a
+/// domain without periodic axes.
+template <int D, bool PER> struct PeriodicImage {
+    std::array<double, D> period{}, half{};
+    explicit PeriodicImage(const Grid<D>& g) {
+        for (int d = 0; d < D; ++d) {
+            period[d] = g.periodic(d) ? g.length(d) : 0.0;
+            half[d] = g.periodic(d) ? 0.5 * g.length(d) : std::numeric_limits<double>::infinity();
+        }
+    }
+    /// Component d of the image's x_i - x_j.
+    double component(double xi, double xj, int d) const {
+        if constexpr (!PER) {
+            return xi - xj;
+        } else {
+            const double e = xi - xj;
+            const double shift = e > half[d] ? period[d] : (e < -half[d] ? -period[d] : 0.0);
+            return xi - (xj + shift);
+        }
+    }
+    Vec<D> operator()(const Vec<D>& xi, const Vec<D>& xj) const {
+        if constexpr (!PER) {
+            return xi - xj;
+        } else {
+            Vec<D> shift;
+            for (int d = 0; d < D; ++d) {
+                const double e = xi[d] - xj[d];
+                shift[d] = e > half[d] ? period[d] : (e < -half[d] ? -period[d] : 0.0);
+            }
+            return xi - (xj + shift);
+        }
+    }
+};
+
+} // namespace
 
 template <int D> void SoilSolver<D>::prepareParticleTerms() {
     const auto& rho = soil_.scalar("density");
@@ -243,7 +297,7 @@ template <int D> void SoilSolver<D>::prepareParticleTerms() {
     }
 }
 
-template <int D> void SoilSolver<D>::wallStress(std::size_t w) {
+template <int D> template <bool PER> void SoilSolver<D>::wallStress(std::size_t w) {
     auto& set = walls_[w];
     const auto& x = set.position();
     const auto& v = set.vector("velocity");
@@ -257,6 +311,8 @@ template <int D> void SoilSolver<D>::wallStress(std::size_t w) {
     const bool noSlip = wallInteraction_[w].noSlip;
     const double R2 = kernel_.radius2(), rhoW2 = rho0_ * rho0_;
     const Vec<D> g = gravity_;
+    const NeighbourList& list = lists_(1 + w, 0);
+    const PeriodicImage<D, PER> image(grid_);
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     out.resize(n);
 #pragma omp parallel for schedule(static)
@@ -264,16 +320,23 @@ template <int D> void SoilSolver<D>::wallStress(std::size_t w) {
         double wsum = 0.0, weight = 0.0;
         Tensor3 sigma = Tensor3::Zero();
         Vec<D> vsum = Vec<D>::Zero(), towardsSoil = Vec<D>::Zero();
-        soilCells_.forCandidates(x[i], sx.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
-            if (r2 >= R2) return;
+        const Vec<D> xi = x[i];
+        const std::uint32_t* js = list.begin(i);
+        const std::size_t count = list.size(i);
+        for (std::size_t t = 0; t < count; ++t) {
+            // Entries in the skin, beyond the support, add exactly zero (no branch per pair).
+            const std::uint32_t j = js[t];
+            const Vec<D> dxv = image(xi, sx[j]);
+            const double r2 = dxv.squaredNorm(), in = r2 < R2 ? 1.0 : 0.0;
             double wk, F;
-            kernel_.eval(r2, wk, F);
+            kernel_.eval(r2 < R2 ? r2 : 0.0, wk, F);
+            wk *= in;
             wsum += wk;
             sigma += wk * loadTensor<D>(comp, j);
             weight += wk * srho[j] * g.dot(dxv);
             vsum += wk * sv[j];
             towardsSoil -= wk * dxv;
-        });
+        }
         Tensor3 t = Tensor3::Zero();
         Vec<D> u = Vec<D>::Zero(), normal = Vec<D>::Zero();
         if (wsum > 0) {
@@ -298,7 +361,7 @@ template <int D> void SoilSolver<D>::wallStress(std::size_t w) {
     }
 }
 
-template <int D> void SoilSolver<D>::soilRates() {
+template <int D> template <bool PER> void SoilSolver<D>::soilRates() {
     const auto& x = soil_.position();
     const auto& v = soil_.vector("velocity");
     const auto& rho = soil_.scalar("density");
@@ -330,62 +393,144 @@ template <int D> void SoilSolver<D>::soilRates() {
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     velocityGradient_.resize(n);
     maxMu_.resize(n);
-    // Monaghan's artificial viscosity with the soil's sound speed, as a pressure-like term.
-    auto viscous = [&](double vr, double r2, double rhoBar, double& mui) {
+    const NeighbourList& own = lists_(0, 0);
+    const PeriodicImage<D, PER> image(grid_);
+    // Monaghan's artificial viscosity with the soil's sound speed, as a pressure-like term;
+    // `in` (0 beyond the support) keeps skin entries out of the time step's mu maximum.
+    auto viscous = [&](double vr, double r2, double rhoBar, double in, double& mui) {
         const double mu = h * vr / (r2 + eta2);
-        mui = std::max(mui, std::abs(mu));
+        mui = std::max(mui, in * std::abs(mu));
         return vr < 0 ? (-alpha * c * mu + beta * mu * mu) / rhoBar : 0.0;
     };
+    // W and F at r2, both 0 for list entries in the skin beyond the support: they then add
+    // exactly zero to every sum (every term carries F or W), with no branch per pair.
+    auto kernelAt = [&](double r2, double& wk, double& F, double& in) {
+        in = r2 < R2 ? 1.0 : 0.0;
+        kernel_.eval(r2 < R2 ? r2 : 0.0, wk, F);
+        wk *= in;
+        F *= in;
+    };
+    using L = StressLayout<D>;
+    // Plain scalars per pair (no Eigen temporaries, which the compiler spilled to the stack in
+    // the periodic loop), the same operations in the same order as the Eigen expressions of the
+    // cell-search loop this replaces.
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        Vec<D> ai = Vec<D>::Zero();
-        Mat gradV = Mat::Zero();
+        std::array<double, D> ai{};
+        std::array<std::array<double, D>, D> gradV{};
         double di = 0.0, mui = 0.0;
         const Vec<D> xi = x[i], vi = v[i];
         const double rhoi = rho[i];
         const Mat Si = stressOverRho2_[i], Ri = artificialStressTerm_[i];
-        const Tensor3 sigmai = diffuse ? loadTensor<D>(sigma, i) : Tensor3::Zero();
-        Tensor3 dsigma = Tensor3::Zero();
-        soilCells_.forCandidates(xi, x.data(), [&](std::size_t j, const Vec<D>& dxv, double r2) {
-            if (r2 >= R2 || static_cast<std::ptrdiff_t>(j) == i) return;
-            double wk, F;
-            kernel_.eval(r2, wk, F);
-            const Vec<D> vij = vi - v[j], gradW = F * dxv;
-            const double mj = m[j], rhoj = rho[j];
-            di += mj * vij.dot(gradW);
-            gradV -= (mj / rhoj) * vij * gradW.transpose();
-            Mat M = Si + stressOverRho2_[j]; // Eq. 22, first sum
-            if (av) M.diagonal().array() -= viscous(vij.dot(dxv), r2, 0.5 * (rhoi + rhoj), mui);
-            if (stressTerm) M += std::pow(wk / w0, exponent) * (Ri + artificialStressTerm_[j]);
-            ai += mj * (M * gradW);
+        std::array<double, 6> sigmai{}, dsigma{};
+        if (diffuse)
+            for (int k = 0; k < L::count; ++k) sigmai[k] = sigma[k][i];
+        const std::uint32_t* js = own.begin(i);
+        const std::size_t count = own.size(i);
+        for (std::size_t t = 0; t < count; ++t) {
+            const std::uint32_t j = js[t]; // the list holds no self pair
+            std::array<double, D> e, gw, vij;
+            double r2 = 0.0;
+            for (int d = 0; d < D; ++d) {
+                e[d] = image.component(xi[d], x[j][d], d);
+                r2 += e[d] * e[d];
+            }
+            double wk, F, in;
+            kernelAt(r2, wk, F, in);
+            double vg = 0.0, vr = 0.0;
+            for (int d = 0; d < D; ++d) {
+                gw[d] = F * e[d];
+                vij[d] = vi[d] - v[j][d];
+                vg += vij[d] * gw[d];
+                vr += vij[d] * e[d];
+            }
+            const double mj = m[j], rhoj = rho[j], volj = mj / rhoj;
+            di += mj * vg;
+            for (int a = 0; a < D; ++a)
+                for (int b = 0; b < D; ++b) gradV[a][b] -= (volj * vij[a]) * gw[b];
+            const Mat& Sj = stressOverRho2_[j];
+            std::array<std::array<double, D>, D> M; // Eq. 22, first sum
+            for (int a = 0; a < D; ++a)
+                for (int b = 0; b < D; ++b) M[a][b] = Si(a, b) + Sj(a, b);
+            if (av) {
+                const double pi = viscous(vr, r2, 0.5 * (rhoi + rhoj), in, mui);
+                for (int d = 0; d < D; ++d) M[d][d] -= pi;
+            }
+            // (W^n is 0 beyond the support: pow is skipped there, the result is the same.)
+            if (stressTerm && in > 0) {
+                const double f = std::pow(wk / w0, exponent);
+                const Mat& Rj = artificialStressTerm_[j];
+                for (int a = 0; a < D; ++a)
+                    for (int b = 0; b < D; ++b) M[a][b] += f * (Ri(a, b) + Rj(a, b));
+            }
+            for (int a = 0; a < D; ++a) {
+                double s = 0.0;
+                for (int b = 0; b < D; ++b) s += M[a][b] * gw[b];
+                ai[a] += mj * s;
+            }
             // delta-SPH diffusion of the stress (Molteni & Colagrossi 2009 form): damps the
             // particle-scale stress noise that otherwise weakens the soil locally.
-            if (diffuse) dsigma -= (diffusion * F * mj / rhoj) * (loadTensor<D>(sigma, j) - sigmai);
-        });
+            if (diffuse) {
+                const double k = diffusion * F * mj / rhoj;
+                for (int q = 0; q < L::count; ++q) dsigma[q] -= k * (sigma[q][j] - sigmai[q]);
+            }
+        }
         for (std::size_t w = 0; w < walls_.size(); ++w) {
             const Vec<D>*wx = walls[w].x, *wv = walls[w].v, *wvMirror = walls[w].vMirror;
             const double* wm = walls[w].m;
             const Mat* wS = wallStressOverRho2_[w].data();
-            wallCells_[w].forCandidates(xi, wx, [&](std::size_t j, const Vec<D>& dxv, double r2) {
-                if (r2 >= R2) return;
-                double wk, F;
-                kernel_.eval(r2, wk, F);
-                const Vec<D> gradW = F * dxv, vij = vi - wv[j];
-                di += wm[j] * vij.dot(gradW);
+            const NeighbourList& list = lists_(0, 1 + w);
+            const std::uint32_t* wjs = list.begin(i);
+            const std::size_t wcount = list.size(i);
+            for (std::size_t t = 0; t < wcount; ++t) {
+                const std::uint32_t j = wjs[t];
+                std::array<double, D> e, gw, vij;
+                double r2 = 0.0;
+                for (int d = 0; d < D; ++d) {
+                    e[d] = image.component(xi[d], wx[j][d], d);
+                    r2 += e[d] * e[d];
+                }
+                double wk, F, in;
+                kernelAt(r2, wk, F, in);
+                double vg = 0.0, vr = 0.0;
+                for (int d = 0; d < D; ++d) {
+                    gw[d] = F * e[d];
+                    vij[d] = vi[d] - wv[j][d];
+                    vg += vij[d] * gw[d];
+                    vr += vij[d] * e[d];
+                }
+                const double mj = wm[j], volj = mj / rho0_;
+                di += mj * vg;
                 // The wall's mirrored velocity: the soil shears against a no-slip wall and is
                 // only compressed by a free-slip one.
-                gradV -= (wm[j] / rho0_) * Vec<D>(vi - wvMirror[j]) * gradW.transpose();
-                Mat M = Si + wS[j];
-                if (avWalls)
-                    M.diagonal().array() -= viscous(vij.dot(dxv), r2, 0.5 * (rhoi + rho0_), mui);
-                ai += wm[j] * (M * gradW);
-            });
+                for (int a = 0; a < D; ++a)
+                    for (int b = 0; b < D; ++b)
+                        gradV[a][b] -= (volj * (vi[a] - wvMirror[j][a])) * gw[b];
+                const Mat& Sj = wS[j];
+                std::array<std::array<double, D>, D> M;
+                for (int a = 0; a < D; ++a)
+                    for (int b = 0; b < D; ++b) M[a][b] = Si(a, b) + Sj(a, b);
+                if (avWalls) {
+                    const double pi = viscous(vr, r2, 0.5 * (rhoi + rho0_), in, mui);
+                    for (int d = 0; d < D; ++d) M[d][d] -= pi;
+                }
+                for (int a = 0; a < D; ++a) {
+                    double s = 0.0;
+                    for (int b = 0; b < D; ++b) s += M[a][b] * gw[b];
+                    ai[a] += mj * s;
+                }
+            }
         }
-        acc[i] = ai + g - damp * vi;
+        for (int d = 0; d < D; ++d) acc[i][d] = (ai[d] + g[d]) - damp * vi[d];
         drho[i] = di;
-        velocityGradient_[i] = gradV;
+        for (int a = 0; a < D; ++a)
+            for (int b = 0; b < D; ++b) velocityGradient_[i](a, b) = gradV[a][b];
         maxMu_[i] = mui;
-        if (diffuse) stressDiffusionRate_[i] = dsigma;
+        if (diffuse) {
+            Tensor3& out = stressDiffusionRate_[i];
+            for (int q = 0; q < L::count; ++q)
+                out(L::row[q], L::col[q]) = out(L::col[q], L::row[q]) = dsigma[q];
+        }
     }
 }
 
@@ -469,12 +614,29 @@ template <int D> void SoilSolver<D>::checkParticles() const {
 }
 
 template <int D> double SoilSolver<D>::advance(double dtMax) {
+    const auto start = PhaseTimes::Clock::now();
+    auto rates = [&] {
+        double s = 0.0;
+        for (Phase p : {Phase::neighbours, Phase::wallLoop, Phase::soilLoop, Phase::soilLaw})
+            s += times_.seconds(p);
+        return s;
+    };
+    const double ratesBefore = rates();
     const bool fixed = requestedTimeStep_ > 0 && requestedTimeStep_ < dtMax;
     const double dt = schemes_.integrator->advance(*this, fixed ? requestedTimeStep_ : dtMax);
+    // Integration = the step minus its rate evaluations (updates, plastic return, checks).
+    times_.add(Phase::integration,
+               std::chrono::duration<double>(PhaseTimes::Clock::now() - start).count() -
+                   (rates() - ratesBefore));
+    ++steps_;
     if (fixed && dt < requestedTimeStep_ * (1.0 - 1e-12)) reportReducedStep(dt, requestedTimeStep_);
     lastDt_ = dt;
     time_ += dt;
     return dt;
+}
+
+template <int D> SoilSolver<D>::~SoilSolver() {
+    times_.writeIfRequested("soil", particleCount(), steps_);
 }
 
 template <int D> void SoilSolver<D>::reportReducedStep(double dt, double requested) {
@@ -487,6 +649,7 @@ template <int D> void SoilSolver<D>::reportReducedStep(double dt, double request
 }
 
 template <int D> void SoilSolver<D>::write(PvdCollection& pvd, double time, int index) const {
+    ScopedPhase timer(times_, Phase::output);
     namespace fs = std::filesystem;
     std::vector<std::pair<std::string, std::string>> files;
     const TensorOutput stressOut{
@@ -561,7 +724,9 @@ template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
 
 // The sets hold the stress and every integrator copy as fields; the rest of the state that
 // outlives a step is the clock (damping ends at dampingEndTime), the last step (the
-// constitutive rates use it) and the once-only warning's counter.
+// constitutive rates use it), the once-only warning's counter, and the neighbour lists with the
+// positions they were built at (rebuilding them on restart would re-sort the soil and change the
+// order of the sums).
 template <int D> void SoilSolver<D>::saveState(CheckpointWriter& out) const {
     out.set(soil_);
     for (const auto& w : walls_) out.set(w);
@@ -570,6 +735,7 @@ template <int D> void SoilSolver<D>::saveState(CheckpointWriter& out) const {
     out.scalar("SoilSolver.lastDt", lastDt_);
     out.integer("SoilSolver.reducedSteps", reducedSteps_);
     schemes_.integrator->saveState(out);
+    lists_.save(out, "SoilSolver.neighbourLists");
 }
 
 template <int D> void SoilSolver<D>::loadState(CheckpointReader& in) {
@@ -580,6 +746,7 @@ template <int D> void SoilSolver<D>::loadState(CheckpointReader& in) {
     lastDt_ = in.scalar("SoilSolver.lastDt");
     reducedSteps_ = in.integer("SoilSolver.reducedSteps");
     schemes_.integrator->loadState(in);
+    lists_.load(in, "SoilSolver.neighbourLists");
 }
 
 template <int D> std::string SoilSolver<D>::timeStepLimit() const {

@@ -16,7 +16,9 @@
 #include "models/soil/ArtificialStress.h"
 #include "models/soil/SoilLaw.h"
 #include "models/viscosity/ArtificialViscosity.h"
+#include "solvers/NeighbourLists.h"
 #include "solvers/ParticleChecks.h"
+#include "solvers/PhaseTimes.h"
 #include "solvers/SceneSetup.h"
 #include "solvers/Solver.h"
 
@@ -64,6 +66,7 @@ template <int D> class SoilSolver final : public Solver, public IntegrationSyste
 public:
     using Mat = Eigen::Matrix<double, D, D>;
     explicit SoilSolver(const Case& c);
+    ~SoilSolver() override;
 
     double advance(double dtMax) override;
     void write(PvdCollection& pvd, double time, int index) const override;
@@ -87,6 +90,11 @@ public:
     const ParticleSet<D>& soil() const { return soil_; }
     double h() const { return kernel_.h(); }
     double dx() const { return dx_; }
+    /// Time spent in each phase so far (neighbour lists, wall loop, soil loop, law, integration,
+    /// output).
+    const PhaseTimes& phaseTimes() const { return times_; }
+    /// Call after replacing or reordering particles from outside (see FluidSolver).
+    void invalidateNeighbourLists() { lists_.invalidate(); }
     /// Steps shorter than a requested fixed time step because it exceeded the stable one.
     long reducedSteps() const { return reducedSteps_; }
 
@@ -106,8 +114,8 @@ private:
     void addGeostaticStress(const Dictionary& geostatic, std::size_t first, std::size_t last);
     void addStressFields(ParticleSet<D>& set, bool rates);
     void prepareParticleTerms();
-    void wallStress(std::size_t w);
-    void soilRates();
+    template <bool PER> void wallStress(std::size_t w);
+    template <bool PER> void soilRates();
     void constitutiveRates();
     void checkParticles() const;
     bool damping() const;
@@ -137,8 +145,9 @@ private:
     std::vector<WallInteraction> wallInteraction_;
     std::vector<std::string> wallBcNames_;
     std::vector<SoilBlock> blocks_;
-    CellList<D> soilCells_;
-    std::vector<CellList<D>> wallCells_;
+    /// Sets: 0 the soil, 1 + w wall set w; pairs (0, 0) without self pairs, (0, 1 + w) and
+    /// (1 + w, 0).
+    NeighbourLists<D> lists_;
     Index nextId_ = 0;
 
     // Per-particle terms of the current rate evaluation, computed once and read by every pair.
@@ -146,6 +155,8 @@ private:
     std::vector<Tensor3> stressDiffusionRate_;
     std::vector<std::vector<Mat>> wallStressOverRho2_;
     std::vector<double> maxMu_;
+    mutable PhaseTimes times_;
+    long steps_ = 0;
 };
 
 } // namespace tfsph

@@ -1,0 +1,86 @@
+#pragma once
+// The neighbour lists of a scene: one Verlet list with a skin (NeighbourList.h) for every ordered
+// pair (destination set, source set) of its particle sets that a pair loop sums over, with one
+// skin and one rebuild rule. Sets are either moving (the phases: sorted by cell at every
+// rebuild, and watched for displacement) or fixed (wall sets: never move, so sorted by cell once,
+// when attached). With N moving and M fixed sets it keeps the lists (moving a, any set b) and
+// (fixed w, moving a); fixed sets do not interact with each other.
+//
+// The cells are one support plus the skin wide, so the 3^D cells around a particle hold every
+// pair a list must keep (a periodic axis too short for three such cells keeps support-wide
+// cells and the skin shrinks to what the cells allow, down to 0: lists rebuilt at every rate
+// evaluation). All lists are rebuilt together when some moving particle has moved more than
+// skin / 2 since the last build (a pair's distance changes by at most twice that). Each row is in
+// the cell order of its source set, so sums run in the same order whatever the thread count; the
+// lists and the positions they were built at are solver state (saved in checkpoints), so a
+// restart sums in the same order as the uninterrupted run.
+
+#include "core/CellList.h"
+#include "core/Checkpoint.h"
+#include "solvers/NeighbourList.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace tfsph {
+
+template <int D> class NeighbourLists {
+public:
+    /// Skin as a fraction of the kernel support: lists of (1.1)^D more entries, rebuilt every ~10
+    /// steps at the CFL limit (a particle moves < 0.2 % of the support per step at cfl 0.2 and a
+    /// sound speed of 10 |v|max).
+    static constexpr double kSkinFraction = 0.1;
+
+    /// The cell grid of the box [lo, hi] for lists of kernel support `support`: cells support +
+    /// skin wide where every periodic axis still holds three of them, else support wide.
+    static Grid<D> cellGrid(const Vec<D>& lo, const Vec<D>& hi, double support,
+                            const std::array<bool, D>& periodic);
+
+    /// Takes the scene's sets (set k is moving[k] for k < moving.size(), else
+    /// fixed[k - moving.size()]), sorts the fixed ones by cell and marks the lists stale. The
+    /// sets must outlive this object, keep their addresses and lie in `grid` (from cellGrid).
+    /// `selfPairs`: a particle is a neighbour of itself (r = 0) in its own set's list.
+    void attach(const Grid<D>& grid, double support, const std::vector<ParticleSet<D>*>& moving,
+                const std::vector<ParticleSet<D>*>& fixed, bool selfPairs);
+
+    /// Rebuilds every list (sorting the moving sets by cell) when stale(); true when it did.
+    bool update();
+    /// True when never built, a set's size changed, or a moving particle has moved skin / 2.
+    bool stale() const;
+    /// Call after replacing or reordering particles from outside; moved or removed moving
+    /// particles are noticed without it.
+    void invalidate() { xAtBuild_.clear(); }
+
+    /// The neighbours in set `src` of each particle of set `dst` (not both fixed).
+    const NeighbourList& operator()(std::size_t dst, std::size_t src) const {
+        return lists_[dst * sets_.size() + src];
+    }
+    std::size_t sets() const { return sets_.size(); }
+    std::size_t movingSets() const { return moving_; }
+    double skin() const { return skin_; }
+    double radius() const { return support_ + skin_; }
+    long builds() const { return builds_; }
+    std::size_t bytes() const;
+
+    /// Records `<prefix>.built`, `.builds`, and when built `.positionsAtBuild<a>` and
+    /// `.list<dst>_<src>` (see NeighbourList::save).
+    void save(CheckpointWriter& out, const std::string& prefix) const;
+    void load(CheckpointReader& in, const std::string& prefix);
+
+private:
+    bool kept(std::size_t dst, std::size_t src) const { return dst < moving_ || src < moving_; }
+    void build();
+
+    const Grid<D>* grid_ = nullptr;
+    double support_ = 0.0, skin_ = 0.0;
+    bool selfPairs_ = true;
+    std::size_t moving_ = 0;
+    std::vector<ParticleSet<D>*> sets_;
+    std::vector<CellList<D>> cells_;
+    std::vector<NeighbourList> lists_;          ///< dst * sets() + src
+    std::vector<std::vector<Vec<D>>> xAtBuild_; ///< per moving set; empty: never built
+    long builds_ = 0;
+};
+
+} // namespace tfsph
