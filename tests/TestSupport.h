@@ -1,8 +1,6 @@
 #pragma once
 // Helpers for tests: scratch case directories copied from tutorials, with keys overridden.
 
-#include "io/Phases.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -19,11 +17,6 @@ inline std::string sourceDir() {
 }
 inline std::string dataFile(const std::string& name) {
     return sourceDir() + "/tests/data/" + name;
-}
-
-/// The one phase of a single-phase case, to build its solver directly.
-inline PhaseDefinition onlyPhase(const Case& c) {
-    return readPhases(c).front();
 }
 
 /// A fresh empty directory under the build tree's test scratch area.

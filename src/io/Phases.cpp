@@ -7,11 +7,6 @@
 
 namespace tfsph {
 
-const std::vector<std::string>& materialNames() {
-    static const std::vector<std::string> names = {"weaklyCompressible", "elastoPlastic"};
-    return names;
-}
-
 namespace {
 
 void refuseUnnamedPhases(const Dictionary& properties) {
@@ -55,9 +50,10 @@ void checkSchemesNamePhases(const Dictionary& schemes, const std::vector<std::st
                                         n, fmt::join(names, ", ")));
 }
 
-/// The defaults of one material in a defaults file's `materials:` map.
-YAML::Node materialDefaults(const std::string& dictionary, const std::string& material) {
-    const YAML::Node defaults = Defaults::dictionary(dictionary);
+/// The defaults of a phase's schemes by its material (the `materials:` map of the sphSchemes
+/// defaults; none for a material from a plugin, which keeps its defaults in its own code).
+YAML::Node schemeDefaults(const std::string& material) {
+    const YAML::Node defaults = Defaults::dictionary("sphSchemes");
     const YAML::Node materials = defaults["materials"];
     if (!materials.IsMap()) return YAML::Node();
     const YAML::Node entry = materials[material];
@@ -73,20 +69,18 @@ std::vector<PhaseDefinition> readPhases(const Case& c) {
     const Dictionary phases = properties.sub("phases");
     const std::vector<std::string> names = phases.keys();
     if (names.empty())
-        properties.fail("phases", fmt::format("the case defines no phase; list them by name, e.g. "
-                                              "'phases: {{water: {{material: weaklyCompressible, "
-                                              "rho0: 1000, c0: 20}}}}' (materials: {})",
-                                              fmt::join(materialNames(), ", ")));
+        properties.fail("phases", "the case defines no phase; list them by name, e.g. 'phases: "
+                                  "{water: {material: weaklyCompressible, rho0: 1000, c0: 20}}' "
+                                  "(materials: tfsphSolver -listModels material)");
     for (const auto& name : names) checkName(phases, name);
     const Dictionary schemes = c.sphSchemes().sub("phases");
     checkSchemesNamePhases(schemes, names);
     std::vector<PhaseDefinition> out;
     for (const auto& name : names) {
         const Dictionary p = phases.sub(name);
-        const auto material = p.get<std::string>("material", allowed::oneOf(materialNames()));
-        out.push_back({name, material,
-                       p.withDefaults(materialDefaults("phaseProperties", material)),
-                       schemes.sub(name).withDefaults(materialDefaults("sphSchemes", material))});
+        const auto material = p.get<std::string>("material");
+        out.push_back(
+            {name, material, p, schemes.sub(name).withDefaults(schemeDefaults(material))});
     }
     return out;
 }

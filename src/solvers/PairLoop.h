@@ -1,5 +1,5 @@
 #pragma once
-// The pair loops of FluidSolver. Each particle runs over its Verlet neighbour list
+// The pair loops of the weaklyCompressible material (water). Each particle runs over its Verlet neighbour list
 // (NeighbourList.h) against structure-of-arrays copies of the neighbour fields. No branch per
 // pair: the support test (about one list entry in five lies in the skin, beyond the support,
 // in no predictable pattern) and the artificial-viscosity switch are factors and selects; the

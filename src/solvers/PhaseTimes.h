@@ -28,6 +28,15 @@ public:
         ++calls_[index(p)];
     }
     double seconds(Phase p) const { return seconds_[index(p)]; }
+    /// The seconds of the rate evaluations: every phase but integration and output.
+    double rateSeconds() const {
+        return total() - seconds(Phase::integration) - seconds(Phase::output);
+    }
+    double total() const {
+        double s = 0.0;
+        for (double t : seconds_) s += t;
+        return s;
+    }
     long calls(Phase p) const { return calls_[index(p)]; }
     static const char* name(Phase p);
 

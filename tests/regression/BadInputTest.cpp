@@ -73,7 +73,7 @@ std::vector<BrokenCase> corpus() {
          {"constant/geometry", "cannot open"}},
         {"emptyGeometry",
          [](auto d) { set(d, "constant/geometry", "blocks", "[]"); },
-         {"constant/geometry", "blocks", "no fluid particles"}},
+         {"constant/geometry", "blocks", "no particles of phase 'water'"}},
         {"blockOverlapsWalls",
          [](auto d) { set(d, "constant/geometry", "blocks[0].min", "[-0.004, 0]"); },
          {"constant/geometry", "overlaps wall set 'walls'"}},
@@ -92,8 +92,8 @@ std::vector<BrokenCase> corpus() {
          {"system/sphSchemes:", "'densityDiffusion'", "phases.<name>"}},
         {"unknownMaterial",
          [](auto d) { set(d, "constant/phaseProperties", "phases.water.material", "fluid"); },
-         {"constant/phaseProperties:", "phases.water.material", "'fluid'",
-          "weaklyCompressible, elastoPlastic"}},
+         {"constant/phaseProperties:", "phases.water.material", "unknown material 'fluid'",
+          "elastoPlastic, weaklyCompressible"}},
         {"schemesOfAnUnknownPhase",
          [](auto d) {
              set(d, "system/sphSchemes", "phases", "{sand: {artificialViscosity: {type: none}}}");
@@ -101,7 +101,7 @@ std::vector<BrokenCase> corpus() {
          {"system/sphSchemes:", "phases.sand", "no phase", "water"}},
         {"noPhase",
          [](auto d) { set(d, "constant/phaseProperties", "phases", "{}"); },
-         {"constant/phaseProperties:", "'phases'", "defines no phase", "elastoPlastic"}},
+         {"constant/phaseProperties:", "'phases'", "defines no phase", "-listModels material"}},
         {"badPhaseName",
          [](auto d) {
              test::writeFile(d, "constant/phaseProperties",

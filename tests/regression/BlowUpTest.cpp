@@ -5,8 +5,8 @@
 
 #include "io/Case.h"
 #include "io/VtkInput.h"
-#include "solvers/FluidSolver.h"
 #include "solvers/RunControl.h"
+#include "solvers/Scene.h"
 
 #include <gtest/gtest.h>
 
@@ -51,7 +51,7 @@ TEST(BlowUp, NonFiniteValueInAnyFieldNamesStepParticleAndField) {
     auto dir = coarseDamBreak("blowUpNaN");
     Index id = -1;
     auto m = runError(dir, 20, [&](Solver& s) {
-        auto& fluid = dynamic_cast<FluidSolver<2>&>(s).fluid();
+        auto& fluid = dynamic_cast<Scene<2>&>(s).phase();
         // A field no check of the old kind looked at: every field counts.
         fluid.addScalar("probe")[7] = std::nan("");
         id = fluid.id()[7];

@@ -5,7 +5,7 @@
 
 #include "core/Checkpoint.h"
 #include "io/Case.h"
-#include "solvers/FluidSolver.h"
+#include "solvers/Scene.h"
 
 #include <gtest/gtest.h>
 
@@ -22,10 +22,10 @@ namespace {
 template <int D> test::FieldsById runWith(const std::string& dir, int threads, int steps) {
     test::useThreads(threads);
     Case c(dir);
-    FluidSolver<D> s(c, test::onlyPhase(c));
+    Scene<D> s(c);
     for (int k = 0; k < steps; ++k) s.advance(std::numeric_limits<double>::infinity());
     test::useThreads(2);
-    return test::fieldsById(s.fluid());
+    return test::fieldsById(s.phase());
 }
 
 template <int D> void expectBitwiseEqual(const std::string& dir) {

@@ -76,11 +76,11 @@ TEST(Restart, ResumedSolverIsBitwiseIdentical3DVerlet) {
 }
 
 // The soil solver adopts the same machinery: its stress fields and clock continue bit for bit.
-TEST(Restart, ResumedSoilSolverIsBitwiseIdentical2D) {
+TEST(Restart, ResumedSoilSceneIsBitwiseIdentical2D) {
     expectSameAfterRestart(test::soilColumn("restartSoil2D", 2), 23, 50);
 }
 
-TEST(Restart, ResumedSoilSolverIsBitwiseIdentical3DVerlet) {
+TEST(Restart, ResumedSoilSceneIsBitwiseIdentical3DVerlet) {
     expectSameAfterRestart(test::soilColumn("restartSoil3D", 3), 11, 25);
 }
 

@@ -13,7 +13,8 @@
 #include "io/Case.h"
 #include "io/VtkInput.h"
 #include "io/VtkOutput.h"
-#include "solvers/SoilSolver.h"
+#include "solvers/Scene.h"
+#include "solvers/materials/ElastoPlastic.h"
 
 #include <gtest/gtest.h>
 
@@ -45,11 +46,11 @@ struct Outcome {
 
 Outcome run(const std::string& dir, double until) {
     Case c(dir);
-    SoilSolver<2> s(c, test::onlyPhase(c));
+    Scene<2> s(c);
     double t = 0;
     while (t < until) t += s.advance(until - t);
     Outcome o{0, 1, 0, 1, -1};
-    const auto& soil = s.soil();
+    const auto& soil = s.phase();
     for (std::size_t i = 0; i < soil.size(); ++i) {
         o.toe = std::max(o.toe, soil.position()[i][0]);
         if (soil.scalars().count("phi")) {
@@ -97,12 +98,12 @@ TEST(SoilScene, OutputArraysReadBack) {
     auto dir = collapse("soilOutput");
     test::setKey(dir, "constant/phaseProperties", "phases.soil.phi0", "0.6");
     Case c(dir);
-    SoilSolver<2> s(c, test::onlyPhase(c));
+    Scene<2> s(c);
     for (int k = 0; k < 200; ++k) s.advance(1.0);
     PvdCollection pvd(dir + "/VTK", "soilOutput");
     s.write(pvd, 0.1, 0);
     VtpData d = readVtp(dir + "/VTK/soil/soil_000000.vtp");
-    const auto& soil = s.soil();
+    const auto& soil = s.phase();
     ASSERT_EQ(d.points.size(), soil.size());
     for (const char* a :
          {"stress", "pressure", "density", "mass", "plasticStrain", "psi", "phi", "velocity", "id"})
@@ -111,7 +112,7 @@ TEST(SoilScene, OutputArraysReadBack) {
     const auto& sigma = d.arrays.at("stress").second;
     const auto& p = d.arrays.at("pressure").second;
     for (std::size_t i = 0; i < soil.size(); ++i) {
-        const Tensor3 t = SoilSolver<2>::stress(soil, i);
+        const Tensor3 t = soilStress<2>(soil, i);
         for (int r = 0; r < 3; ++r)
             for (int col = 0; col < 3; ++col) EXPECT_EQ(sigma[9 * i + 3 * r + col], t(r, col));
         EXPECT_DOUBLE_EQ(p[i], -t.trace() / 3.0);

@@ -10,7 +10,8 @@
 // - 1 and 2 OpenMP threads give bitwise-identical soil particles.
 
 #include "io/Case.h"
-#include "solvers/SoilSolver.h"
+#include "solvers/Scene.h"
+#include "solvers/materials/ElastoPlastic.h"
 
 #include <gtest/gtest.h>
 
@@ -48,8 +49,8 @@ std::string tensionCase(const std::string& name, const std::string& artificialSt
 }
 
 /// The closest pair distance over the periodic box (minimum image), in units of dx.
-double closestPair(const SoilSolver<2>& s, double period) {
-    const auto& x = s.soil().position();
+double closestPair(const Scene<2>& s, double period) {
+    const auto& x = s.phase().position();
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < x.size(); ++i)
         for (std::size_t j = i + 1; j < x.size(); ++j) {
@@ -66,7 +67,7 @@ struct TensionResult {
 
 TensionResult runTension(const std::string& name, const std::string& artificialStress) {
     Case c(tensionCase(name, artificialStress));
-    SoilSolver<2> s(c, test::onlyPhase(c));
+    Scene<2> s(c);
     double t = 0, closest = std::numeric_limits<double>::infinity();
     for (int k = 0; t < 0.1; ++k) {
         t += s.advance(0.1 - t);
@@ -74,9 +75,8 @@ TensionResult runTension(const std::string& name, const std::string& artificialS
     }
     closest = std::min(closest, closestPair(s, 0.3));
     double tension = 0;
-    for (std::size_t i = 0; i < s.soil().size(); ++i)
-        tension += SoilSolver<2>::stress(s.soil(), i)(0, 0);
-    return {closest, tension / s.soil().size()};
+    for (std::size_t i = 0; i < s.phase().size(); ++i) tension += soilStress<2>(s.phase(), i)(0, 0);
+    return {closest, tension / s.phase().size()};
 }
 
 TEST(SoilStability, TensileInstabilityAppearsWithoutArtificialStressOnly) {
@@ -99,27 +99,27 @@ std::string collapseCase(const std::string& name) {
 TEST(SoilStability, TimeStepAboveTheSoilCflLimitIsReduced) {
     auto dir = collapseCase("timeStepTooLarge");
     const Case probeCase(dir);
-    SoilSolver<2> probe(probeCase, test::onlyPhase(probeCase));
+    Scene<2> probe(probeCase);
     const double stable = probe.estimatedTimeStep();
     // cfl h / sqrt(E / rho0) is the acoustic limit the solver must respect
     EXPECT_NEAR(stable, 0.2 * probe.h() / std::sqrt(5.84e6 / 2040.0), 1e-12);
 
     test::setKey(dir, "system/sphSchemes", "phases.soil.timeStep", fmt::format("{}", 10 * stable));
     Case c(dir);
-    SoilSolver<2> s(c, test::onlyPhase(c));
+    Scene<2> s(c);
     double vmax = 0;
     for (int k = 0; k < 300; ++k) {
         const double dt = s.advance(1.0);
         ASSERT_LE(dt, 1.01 * stable) << "a step above the CFL limit was taken";
     }
-    for (const auto& v : s.soil().vector("velocity")) vmax = std::max(vmax, v.norm());
+    for (const auto& v : s.phase().vector("velocity")) vmax = std::max(vmax, v.norm());
     EXPECT_EQ(s.reducedSteps(), 300);
     EXPECT_TRUE(std::isfinite(vmax));
     EXPECT_LT(vmax, 1.0);
 
     test::setKey(dir, "system/sphSchemes", "phases.soil.timeStep", fmt::format("{}", 0.5 * stable));
     Case c2(dir);
-    SoilSolver<2> s2(c2, test::onlyPhase(c2));
+    Scene<2> s2(c2);
     for (int k = 0; k < 50; ++k) EXPECT_DOUBLE_EQ(s2.advance(1.0), 0.5 * stable);
     EXPECT_EQ(s2.reducedSteps(), 0);
 }
@@ -127,10 +127,10 @@ TEST(SoilStability, TimeStepAboveTheSoilCflLimitIsReduced) {
 test::FieldsById soilAfter(const std::string& dir, int threads, int steps) {
     test::useThreads(threads);
     Case c(dir);
-    SoilSolver<2> s(c, test::onlyPhase(c));
+    Scene<2> s(c);
     for (int k = 0; k < steps; ++k) s.advance(1.0);
     test::useThreads(2);
-    return test::fieldsById(s.soil());
+    return test::fieldsById(s.phase());
 }
 
 TEST(SoilStability, OneAndTwoThreadsBitwiseIdentical) {

@@ -5,7 +5,7 @@
 // settles < dx, max |v| < 1e-2 m/s); a cut of 2 H_c fails (its toe moves > 5 dx).
 
 #include "io/Case.h"
-#include "solvers/SoilSolver.h"
+#include "solvers/Scene.h"
 
 #include <gtest/gtest.h>
 
@@ -51,16 +51,16 @@ struct CutResult {
 
 CutResult runCut(const std::string& name, double H) {
     Case c(cutCase(name, H));
-    SoilSolver<2> s(c, test::onlyPhase(c));
+    Scene<2> s(c);
     double t = 0;
     while (t < 0.6) t += s.advance(0.6 - t);
     CutResult r{0, 0, 0};
     double toe = 0, crest = 0;
-    const auto& x = s.soil().position();
+    const auto& x = s.phase().position();
     for (std::size_t i = 0; i < x.size(); ++i) {
         toe = std::max(toe, x[i][0] + 0.5 * kDx);
         if (x[i][0] > kWidth - 2 * kDx && x[i][0] < kWidth) crest = std::max(crest, x[i][1]);
-        r.vmax = std::max(r.vmax, s.soil().vector("velocity")[i].norm());
+        r.vmax = std::max(r.vmax, s.phase().vector("velocity")[i].norm());
     }
     r.toeShift = toe - kWidth;
     r.crestSettlement = (H - 0.5 * kDx) - crest;

@@ -5,7 +5,7 @@
 
 #include "io/Case.h"
 #include "io/MartinMoyce.h"
-#include "solvers/FluidSolver.h"
+#include "solvers/Scene.h"
 
 #include <gtest/gtest.h>
 
@@ -23,11 +23,11 @@ FrontScore runDamBreak(const std::string& kernel, int perA) {
     test::setKey(dir, "constant/geometry", "particleSpacing", std::to_string(a / perA));
     test::setKey(dir, "system/sphSchemes", "kernel.type", kernel);
     Case c(dir);
-    FluidSolver<2> s(c, test::onlyPhase(c));
+    Scene<2> s(c);
     std::vector<double> t{0.0}, xf;
     auto front = [&] {
         double m = 0;
-        for (const auto& x : s.fluid().position()) m = std::max(m, x[0]);
+        for (const auto& x : s.phase().position()) m = std::max(m, x[0]);
         return m + 0.5 * s.dx();
     };
     xf.push_back(front());

@@ -10,7 +10,8 @@
 // column started from zero stress, and sigma_yy is still within 2 % of rho0 g H.
 
 #include "io/Case.h"
-#include "solvers/SoilSolver.h"
+#include "solvers/Scene.h"
+#include "solvers/materials/ElastoPlastic.h"
 
 #include <gtest/gtest.h>
 
@@ -57,16 +58,16 @@ std::string geostaticCase(int D) {
 
 template <int D> void checkGeostatic() {
     Case c(geostaticCase(D));
-    SoilSolver<D> s(c, test::onlyPhase(c));
+    Scene<D> s(c);
     double t = 0;
     while (t < 0.5) t += s.advance(0.5 - t);
-    const auto& soil = s.soil();
+    const auto& soil = s.phase();
     const auto& x = soil.position();
     const double K0 = kNu / (1 - kNu), scale = kRho * kG * kH;
     double maxError = 0, ratio = 0, vmax = 0;
     int n = 0;
     for (std::size_t i = 0; i < soil.size(); ++i) {
-        const Tensor3 sigma = SoilSolver<D>::stress(soil, i);
+        const Tensor3 sigma = soilStress<D>(soil, i);
         const double y = x[i][1];
         maxError = std::max(maxError, std::abs(sigma(1, 1) + kRho * kG * (kH - y)));
         vmax = std::max(vmax, soil.vector("velocity")[i].norm());
@@ -115,18 +116,18 @@ std::string drySandColumn(const std::string& name, const std::string& geostatic)
     return dir;
 }
 
-double largestSpeed(const SoilSolver<2>& s) {
+double largestSpeed(const Scene<2>& s) {
     double vmax = 0;
-    for (const auto& v : s.soil().vector("velocity")) vmax = std::max(vmax, v.norm());
+    for (const auto& v : s.phase().vector("velocity")) vmax = std::max(vmax, v.norm());
     return vmax;
 }
 
 /// Largest |sigma_yy + rho0 g (H - y)| and |sigma_xx - K0 sigma_yy| over the column.
-std::pair<double, double> geostaticErrors(const SoilSolver<2>& s, double K0) {
+std::pair<double, double> geostaticErrors(const Scene<2>& s, double K0) {
     double vertical = 0, lateral = 0;
-    const auto& x = s.soil().position();
+    const auto& x = s.phase().position();
     for (std::size_t i = 0; i < x.size(); ++i) {
-        const Tensor3 sigma = SoilSolver<2>::stress(s.soil(), i);
+        const Tensor3 sigma = soilStress<2>(s.phase(), i);
         vertical = std::max(vertical, std::abs(sigma(1, 1) + kRho * kG * (kH - x[i][1])));
         lateral = std::max(lateral, std::abs(sigma(0, 0) - K0 * sigma(1, 1)) +
                                         std::abs(sigma(2, 2) - K0 * sigma(1, 1)));
@@ -137,12 +138,12 @@ std::pair<double, double> geostaticErrors(const SoilSolver<2>& s, double K0) {
 TEST(Geostatic, GeostaticStartIsInEquilibrium) {
     constexpr double K0 = 0.5, scale = kRho * kG * kH; // Jaky: 1 - sin 30 deg
     Case geostatic(drySandColumn("geostaticStart", ", geostatic: {K0: 0.5}"));
-    SoilSolver<2> s(geostatic, test::onlyPhase(geostatic));
+    Scene<2> s(geostatic);
     const auto [vertical0, lateral0] = geostaticErrors(s, K0);
     EXPECT_LE(vertical0, 1e-9 * scale);
     EXPECT_LE(lateral0, 1e-9 * scale);
     Case zero(drySandColumn("zeroStart", ""));
-    SoilSolver<2> z(zero, test::onlyPhase(zero));
+    Scene<2> z(zero);
     double t = 0, tz = 0, vmax = 0, vmaxZero = 0;
     while (t < 0.2) {
         t += s.advance(0.2 - t);
@@ -165,7 +166,7 @@ TEST(Geostatic, GeostaticStartNeedsGravity) {
     test::setKey(dir, "constant/phaseProperties", "gravity", "[0, 0]");
     Case c(dir);
     try {
-        SoilSolver<2> s(c, test::onlyPhase(c));
+        Scene<2> s(c);
         FAIL() << "a geostatic start without gravity was accepted";
     } catch (const InputError& e) {
         const std::string what = e.what();

@@ -10,7 +10,7 @@
 // stays visible and the day they pass is seen.
 
 #include "io/Case.h"
-#include "solvers/SoilSolver.h"
+#include "solvers/Scene.h"
 
 #include <gtest/gtest.h>
 
@@ -34,21 +34,21 @@ const Deposit& deposit() {
         auto dir = test::copyTutorial("granularCollapse2D", "granularCollapse");
         test::setKey(dir, "constant/geometry", "particleSpacing", "0.005");
         Case c(dir);
-        SoilSolver<2> s(c, test::onlyPhase(c));
+        Scene<2> s(c);
         Deposit out{};
         out.dx = s.dx();
-        out.particles0 = s.soil().size();
-        for (double m : s.soil().scalar("mass")) out.mass0 += m;
+        out.particles0 = s.phase().size();
+        for (double m : s.phase().scalar("mass")) out.mass0 += m;
         double t = 0;
         while (t < 1.0) t += s.advance(1.0 - t);
-        const auto& x = s.soil().position();
+        const auto& x = s.phase().position();
         out.particles = x.size();
-        for (double m : s.soil().scalar("mass")) out.mass += m;
+        for (double m : s.phase().scalar("mass")) out.mass += m;
         for (std::size_t i = 0; i < x.size(); ++i) {
             out.toe = std::max(out.toe, x[i][0] + 0.5 * out.dx);
             if (x[i][0] < out.dx)
                 out.heightAtWall = std::max(out.heightAtWall, x[i][1] + 0.5 * out.dx);
-            out.vmax = std::max(out.vmax, s.soil().vector("velocity")[i].norm());
+            out.vmax = std::max(out.vmax, s.phase().vector("velocity")[i].norm());
             const auto bin = static_cast<std::size_t>(x[i][0] / (2 * out.dx));
             if (bin >= out.profile.size()) out.profile.resize(bin + 1, 0.0);
             out.profile[bin] = std::max(out.profile[bin], x[i][1] + 0.5 * out.dx);

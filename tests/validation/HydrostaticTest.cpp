@@ -6,7 +6,7 @@
 // residual speed < 1 % of sqrt(g H); free-surface drift < 0.5 dx between step 5000 and step 10000.
 
 #include "io/Case.h"
-#include "solvers/FluidSolver.h"
+#include "solvers/Scene.h"
 
 #include <gtest/gtest.h>
 
@@ -20,16 +20,16 @@ using namespace tfsph;
 
 namespace {
 
-template <int D> double surfaceHeight(const FluidSolver<D>& s) {
+template <int D> double surfaceHeight(const Scene<D>& s) {
     double top = -1e30;
-    for (const auto& x : s.fluid().position()) top = std::max(top, x[D - 1]);
+    for (const auto& x : s.phase().position()) top = std::max(top, x[D - 1]);
     return top;
 }
 
 template <int D>
 void checkHydrostatic(const std::string& caseDir, double H, double width, long steps) {
     Case c(caseDir);
-    FluidSolver<D> s(c, test::onlyPhase(c));
+    Scene<D> s(c);
     const double dx = s.dx(), h = s.h(), g = 9.81, rho0 = 1000.0;
     double surfaceMid = 0;
     std::map<long, std::pair<double, int>> layers;
@@ -42,8 +42,8 @@ void checkHydrostatic(const std::string& caseDir, double H, double width, long s
         s.advance(std::numeric_limits<double>::infinity());
         if (k == steps / 2) surfaceMid = surfaceHeight(s);
         if (k < steps * 4 / 5) continue;
-        const auto& x = s.fluid().position();
-        const auto& p = s.fluid().scalar("pressure");
+        const auto& x = s.phase().position();
+        const auto& p = s.phase().scalar("pressure");
         for (std::size_t i = 0; i < x.size(); ++i) {
             if (!interior(x[i])) continue;
             auto& l = layers[std::lround(x[i][D - 1] / dx - 0.5)];
@@ -57,9 +57,9 @@ void checkHydrostatic(const std::string& caseDir, double H, double width, long s
                     H - 0.5 * dx);
     EXPECT_LT(drift, 0.5 * dx) << "free surface drift";
 
-    const auto& x = s.fluid().position();
-    const auto& v = s.fluid().vector("velocity");
-    const auto& p = s.fluid().scalar("pressure");
+    const auto& x = s.phase().position();
+    const auto& v = s.phase().vector("velocity");
+    const auto& p = s.phase().scalar("pressure");
     double vmax = 0, sum2 = 0, emax = 0;
     int n = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {

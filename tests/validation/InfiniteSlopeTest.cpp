@@ -12,7 +12,7 @@
 // the upper bound, a stronger one the lower bound.
 
 #include "io/Case.h"
-#include "solvers/SoilSolver.h"
+#include "solvers/Scene.h"
 
 #include <gtest/gtest.h>
 
@@ -56,11 +56,11 @@ struct SlopeState {
 
 SlopeState runSlope(double betaDeg) {
     Case c(slopeCase(betaDeg));
-    SoilSolver<2> s(c, test::onlyPhase(c));
+    Scene<2> s(c);
     double t = 0;
     while (t < kEnd) t += s.advance(kEnd - t);
     SlopeState out{0, 0};
-    const auto& v = s.soil().vector("velocity");
+    const auto& v = s.phase().vector("velocity");
     for (const auto& vi : v) {
         out.meanVelocity += vi[0] / static_cast<double>(v.size());
         out.maxSpeed = std::max(out.maxSpeed, vi.norm());

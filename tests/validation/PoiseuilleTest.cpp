@@ -5,7 +5,7 @@
 // error falls from 20 to 40 particles across.
 
 #include "io/Case.h"
-#include "solvers/FluidSolver.h"
+#include "solvers/Scene.h"
 
 #include <gtest/gtest.h>
 
@@ -44,14 +44,14 @@ std::vector<double> profileErrors(int across, const std::vector<double>& times) 
     test::setKey(dir, "constant/geometry", "walls[1].max",
                  fmt::format("[5.0e-4, {:.10g}]", L + 3 * dx));
     Case c(dir);
-    FluidSolver<2> s(c, test::onlyPhase(c));
+    Scene<2> s(c);
     std::vector<double> errors;
     double time = 0.0;
     for (double target : times) {
         while (time < target - 1e-12) time += s.advance(target - time);
         std::map<long, std::pair<double, int>> layers;
-        const auto& x = s.fluid().position();
-        const auto& v = s.fluid().vector("velocity");
+        const auto& x = s.phase().position();
+        const auto& v = s.phase().vector("velocity");
         for (std::size_t i = 0; i < x.size(); ++i) {
             auto& l = layers[std::lround(x[i][1] / dx - 0.5)];
             l.first += v[i][0];

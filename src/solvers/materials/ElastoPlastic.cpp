@@ -1,17 +1,12 @@
-#include "solvers/SoilSolver.h"
+#include "solvers/materials/ElastoPlastic.h"
 
-#include "core/Checkpoint.h"
-#include "core/Defaults.h"
-#include "core/Log.h"
 #include "core/Registry.h"
-#include "io/VtkOutput.h"
-#include "io/shapes/Shape.h"
+#include "solvers/ParticleChecks.h"
 #include "solvers/SceneSetup.h"
 
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <utility>
 
@@ -34,23 +29,14 @@ template <int D> DeformationRate deformation(const Eigen::Matrix<double, D, D>& 
 
 } // namespace
 
-template <int D> Tensor3 SoilSolver<D>::stress(const ParticleSet<D>& set, std::size_t i) {
+template <int D> Tensor3 soilStress(const ParticleSet<D>& set, std::size_t i) {
     return loadTensor<D>(stressColumns<D>(set), i);
 }
 
-template <int D>
-SoilSolver<D>::SoilSolver(const Case& c, const PhaseDefinition& phase)
-    : phaseName_(phase.name), checks_(c.controlDict()), soil_(phase.name) {
-    gravity_ = c.phaseProperties().getVec<D>("gravity");
-    readPhase(phase.properties);
-    readSchemes(c.sphSchemes(), phase.schemes);
-    buildParticles(c.geometry(), c.boundaryConditions());
-    schemes_.integrator->prepare(*this);
-    lastDt_ = estimatedTimeStep();
-    stateChanged();
-}
+template Tensor3 soilStress<2>(const ParticleSet<2>&, std::size_t);
+template Tensor3 soilStress<3>(const ParticleSet<3>&, std::size_t);
 
-template <int D> void SoilSolver<D>::readPhase(const Dictionary& soil) {
+template <int D> ElastoPlastic<D>::ElastoPlastic(const Dictionary& soil) {
     rho0_ = soil.get<double>("rho0", allowed::positive());
     Dictionary lawDict = soil.sub("law");
     law_ = Registry<SoilLaw>::instance().create(lawDict);
@@ -67,8 +53,8 @@ template <int D> void SoilSolver<D>::readPhase(const Dictionary& soil) {
 }
 
 template <int D>
-void SoilSolver<D>::readSchemes(const Dictionary& schemes, const Dictionary& soil) {
-    schemes_ = readCommonSchemes<D>(schemes);
+void ElastoPlastic<D>::configure(const Dictionary& soil, const SceneFacts<D>& scene) {
+    scene_ = scene;
     Dictionary avDict = soil.sub("artificialViscosity");
     av_ = Registry<ArtificialViscosity>::instance().create(avDict)->coefficients();
     avName_ = avDict.get<std::string>("type");
@@ -86,85 +72,65 @@ void SoilSolver<D>::readSchemes(const Dictionary& schemes, const Dictionary& soi
                                                stressDiffusionName_));
 }
 
-template <int D> void SoilSolver<D>::addStressFields(ParticleSet<D>& set, bool rates) {
+template <int D> void ElastoPlastic<D>::addStressFields(ParticleSet<D>& set, bool rates) {
     for (int k = 0; k < StressLayout<D>::count; ++k) {
         set.addScalar(StressLayout<D>::names[k]);
         if (rates) set.addScalar(rateName(StressLayout<D>::names[k]));
     }
 }
 
-template <int D>
-void SoilSolver<D>::buildParticles(const Dictionary& geometry, const Dictionary& bcs) {
-    dx_ = geometry.get<double>("particleSpacing", allowed::positive());
-    kernel_ = KernelTable(*schemes_.kernel, schemes_.hdx * dx_, D);
-    const int layers = static_cast<int>(std::ceil(kernel_.supportRadius() / dx_ - 1e-9));
-    const ShapeContext ctx{dx_, layers};
-    grid_ = buildGrid<D>(geometry.sub("domain"), bcs, kernel_.supportRadius());
-    buildSoilBlocks(geometry, ctx);
-    auto walls = buildWallSets<D>(geometry, bcs, ctx, grid_, {phaseName_}, nextId_);
-    walls_ = std::move(walls.sets);
-    wallInteraction_ = std::move(walls.interaction);
-    wallBcNames_ = std::move(walls.bcNames);
-    const double volume = std::pow(dx_, D);
-    for (auto& w : walls_) {
-        w.addScalar("density", rho0_);
-        auto& m = w.scalar("mass");
-        std::fill(m.begin(), m.end(), rho0_ * volume);
-        w.addVector("mirrorVelocity");
-        addStressFields(w, false);
-    }
-    checkParticles();
-    checkOverlap<D>(grid_, soil_, walls_, dx_);
-    // Walls are fixed: the lists sort them by cell once, here.
-    wallStressOverRho2_.resize(walls_.size());
-    std::vector<ParticleSet<D>*> fixed;
-    for (auto& w : walls_) fixed.push_back(&w);
-    lists_.attach(grid_, kernel_.supportRadius(), {&soil_}, fixed, false);
+template <int D> void ElastoPlastic<D>::addFields(ParticleSet<D>& phase) {
+    for (const char* f : {"density", "densityRate", "pressure", "psi", kPlasticStrain})
+        phase.addScalar(f);
+    phase.addScalar(rateName(kPlasticStrain));
+    if (hasVolumeFraction_) phase.addScalar(kVolumeFraction);
+    if (dilatancy_->evolves()) phase.addScalar(rateName(kVolumeFraction));
+    phase.addVector("acceleration");
+    addStressFields(phase, true);
+}
+
+template <int D> void ElastoPlastic<D>::addWallFields(ParticleSet<D>& wall) {
+    wall.addScalar("density");
+    wall.addVector("mirrorVelocity");
+    addStressFields(wall, false);
 }
 
 template <int D>
-void SoilSolver<D>::buildSoilBlocks(const Dictionary& geometry, const ShapeContext& ctx) {
-    for (const char* f : {"density", "densityRate", "pressure", "psi", kPlasticStrain})
-        soil_.addScalar(f);
-    soil_.addScalar(rateName(kPlasticStrain));
-    if (hasVolumeFraction_) soil_.addScalar(kVolumeFraction);
-    if (dilatancy_->evolves()) soil_.addScalar(rateName(kVolumeFraction));
-    soil_.addVector("acceleration");
-    addStressFields(soil_, true);
-    const YAML::Node geometryDefaults = Defaults::dictionary("geometry");
-    for (const auto& block : geometry.list("blocks", geometryDefaults["blockEntry"])) {
-        const auto phase = block.get<std::string>("phase");
-        if (phase != phaseName_)
-            block.fail("phase", fmt::format("unknown phase '{}'; phases of this case: {}", phase,
-                                            phaseName_));
-        auto pts = Registry<Shape<D>>::instance().create(block, "shape")->generate(ctx);
-        const auto name = block.get<std::string>("name");
-        if (pts.empty())
-            block.fail("name", fmt::format("block '{}' holds no particles (is it smaller than "
-                                           "particleSpacing?)",
-                                           name));
-        checkInsideDomain(grid_, block, name, pts);
-        const std::size_t first = soil_.size();
-        soil_.append(pts, nextId_);
-        nextId_ += static_cast<Index>(pts.size());
-        initialStress(block, first, soil_.size());
-        blocks_.push_back({name, pts.size()});
+void ElastoPlastic<D>::startBlock(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
+                                  std::size_t last) {
+    initialStress(phase, block, first, last);
+}
+
+/// Density rho0 and mass rho0 dx^D for the phase and (as the soil sees them) the walls.
+template <int D>
+void ElastoPlastic<D>::start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) {
+    const double volume = std::pow(scene_.dx, D);
+    std::vector<ParticleSet<D>*> all{&phase};
+    for (auto& w : walls) all.push_back(&w);
+    for (auto* set : all) {
+        auto& rho = set->scalar("density");
+        auto& m = set->scalar("mass");
+        std::fill(rho.begin(), rho.end(), rho0_);
+        std::fill(m.begin(), m.end(), rho0_ * volume);
     }
-    if (soil_.size() == 0)
-        geometry.fail("blocks", "no soil particles: the list of blocks is empty");
-    const double volume = std::pow(dx_, D);
-    auto& rho = soil_.scalar("density");
-    auto& m = soil_.scalar("mass");
-    std::fill(rho.begin(), rho.end(), rho0_);
-    std::fill(m.begin(), m.end(), rho0_ * volume);
     if (hasVolumeFraction_) {
-        auto& phi = soil_.scalar(kVolumeFraction);
+        auto& phi = phase.scalar(kVolumeFraction);
         std::fill(phi.begin(), phi.end(), phi0_);
     }
+    wallStressOverRho2_.resize(walls.size());
+}
+
+template <int D> std::vector<std::string> ElastoPlastic<D>::integratedScalars() const {
+    std::vector<std::string> out;
+    for (int k = 0; k < StressLayout<D>::count; ++k) out.push_back(StressLayout<D>::names[k]);
+    out.push_back(kPlasticStrain);
+    if (dilatancy_->evolves()) out.push_back(kVolumeFraction);
+    return out;
 }
 
 template <int D>
-void SoilSolver<D>::initialStress(const Dictionary& block, std::size_t first, std::size_t last) {
+void ElastoPlastic<D>::initialStress(ParticleSet<D>& phase, const Dictionary& block,
+                                     std::size_t first, std::size_t last) {
     using L = StressLayout<D>;
     const auto values = block.get<std::vector<double>>("initialStress");
     if (!values.empty() && static_cast<int>(values.size()) != L::count)
@@ -173,18 +139,18 @@ void SoilSolver<D>::initialStress(const Dictionary& block, std::size_t first, st
                                D == 2 ? "xx, yy, zz, xy" : "xx, yy, zz, xy, xz, yz", D,
                                values.size()));
     for (int k = 0; k < static_cast<int>(values.size()); ++k) {
-        auto& f = soil_.scalar(L::names[k]);
+        auto& f = phase.scalar(L::names[k]);
         std::fill(f.begin() + first, f.begin() + last, values[k]);
     }
     const Dictionary geostatic = block.sub("geostatic");
-    if (geostatic.has("K0")) addGeostaticStress(geostatic, first, last);
+    if (geostatic.has("K0")) addGeostaticStress(phase, geostatic, first, last);
 }
 
 template <int D>
-void SoilSolver<D>::addGeostaticStress(const Dictionary& geostatic, std::size_t first,
-                                       std::size_t last) {
+void ElastoPlastic<D>::addGeostaticStress(ParticleSet<D>& phase, const Dictionary& geostatic,
+                                          std::size_t first, std::size_t last) {
     const double K0 = geostatic.get<double>("K0", allowed::positive());
-    const double g = gravity_.norm();
+    const double g = scene_.gravity.norm();
     if (g <= 0)
         geostatic.fail("K0", "a geostatic start needs gravity (constant/phaseProperties "
                              "gravity is zero)");
@@ -192,47 +158,35 @@ void SoilSolver<D>::addGeostaticStress(const Dictionary& geostatic, std::size_t 
     // row, as the hydrostatic water start) the vertical stress carries the weight above,
     // sigma_v = -rho0 |g| (s - z), and every horizontal direction (sigma_zz of plane strain too)
     // K0 sigma_v.
-    const Vec<D> up = -gravity_ / g;
-    const auto& x = soil_.position();
-    const double surface = blockSurface<D>(x, first, last, up, dx_);
+    const Vec<D> up = -scene_.gravity / g;
+    const auto& x = phase.position();
+    const double surface = blockSurface<D>(x, first, last, up, scene_.dx);
     Vec<3> up3 = Vec<3>::Zero();
     up3.template head<D>() = up;
     const Tensor3 direction =
         K0 * (Tensor3::Identity() - up3 * up3.transpose()) + up3 * up3.transpose();
-    const auto comp = stressColumns<D>(soil_);
+    const auto comp = stressColumns<D>(phase);
     for (std::size_t i = first; i < last; ++i) {
         const double sigmaV = -rho0_ * g * (surface - x[i].dot(up));
         storeTensor<D>(comp, i, loadTensor<D>(comp, i) + sigmaV * direction);
     }
 }
 
-template <int D> std::vector<IntegratedSet<D>> SoilSolver<D>::integratedSets() {
-    IntegratedSet<D> s{&soil_, true};
-    for (int k = 0; k < StressLayout<D>::count; ++k) s.scalars.push_back(StressLayout<D>::names[k]);
-    s.scalars.push_back(kPlasticStrain);
-    if (dilatancy_->evolves()) s.scalars.push_back(kVolumeFraction);
-    return {s};
-}
-
-template <int D> void SoilSolver<D>::computeRates() {
+template <int D> void ElastoPlastic<D>::computeRates(PhaseState<D>& s) {
     bool periodic = false;
-    for (int d = 0; d < D; ++d) periodic = periodic || grid_.periodic(d);
+    for (int d = 0; d < D; ++d) periodic = periodic || scene_.grid->periodic(d);
     {
-        ScopedPhase t(times_, Phase::neighbours);
-        lists_.update();
+        ScopedPhase t(s.times, Phase::wallLoop);
+        for (std::size_t w = 0; w < s.walls.size(); ++w)
+            periodic ? wallStress<true>(s, w) : wallStress<false>(s, w);
     }
     {
-        ScopedPhase t(times_, Phase::wallLoop);
-        for (std::size_t w = 0; w < walls_.size(); ++w)
-            periodic ? wallStress<true>(w) : wallStress<false>(w);
+        ScopedPhase t(s.times, Phase::soilLoop);
+        prepareParticleTerms(s.set);
+        periodic ? soilRates<true>(s) : soilRates<false>(s);
     }
-    {
-        ScopedPhase t(times_, Phase::soilLoop);
-        prepareParticleTerms();
-        periodic ? soilRates<true>() : soilRates<false>();
-    }
-    ScopedPhase t(times_, Phase::soilLaw);
-    constitutiveRates();
+    ScopedPhase t(s.times, Phase::soilLaw);
+    constitutiveRates(s);
 }
 
 namespace {
@@ -275,13 +229,13 @@ template <int D, bool PER> struct PeriodicImage {
 
 } // namespace
 
-template <int D> void SoilSolver<D>::prepareParticleTerms() {
-    const auto& rho = soil_.scalar("density");
-    const auto n = static_cast<std::ptrdiff_t>(soil_.size());
+template <int D> void ElastoPlastic<D>::prepareParticleTerms(const ParticleSet<D>& phase) {
+    const auto& rho = phase.scalar("density");
+    const auto n = static_cast<std::ptrdiff_t>(phase.size());
     stressOverRho2_.resize(n);
     artificialStressTerm_.assign(n, Mat::Zero());
     const double eps = artificialStress_.epsilon;
-    const auto sigma = stressColumns<D>(std::as_const(soil_));
+    const auto sigma = stressColumns<D>(phase);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const Mat s = inPlane<D>(loadTensor<D>(sigma, i));
@@ -298,22 +252,24 @@ template <int D> void SoilSolver<D>::prepareParticleTerms() {
     }
 }
 
-template <int D> template <bool PER> void SoilSolver<D>::wallStress(std::size_t w) {
-    auto& set = walls_[w];
+template <int D>
+template <bool PER>
+void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
+    auto& set = s.walls[w];
     const auto& x = set.position();
     const auto& v = set.vector("velocity");
     auto& vMirror = set.vector("mirrorVelocity");
-    const auto& sx = soil_.position();
-    const auto& sv = soil_.vector("velocity");
-    const auto& srho = soil_.scalar("density");
-    const auto comp = stressColumns<D>(std::as_const(soil_));
+    const auto& sx = s.set.position();
+    const auto& sv = s.set.vector("velocity");
+    const auto& srho = s.set.scalar("density");
+    const auto comp = stressColumns<D>(std::as_const(s.set));
     const auto wcomp = stressColumns<D>(set);
     auto& out = wallStressOverRho2_[w];
-    const bool noSlip = wallInteraction_[w].noSlip;
-    const double R2 = kernel_.radius2(), rhoW2 = rho0_ * rho0_;
-    const Vec<D> g = gravity_;
-    const NeighbourList& list = lists_(1 + w, 0);
-    const PeriodicImage<D, PER> image(grid_);
+    const bool noSlip = s.wallInteraction[w].noSlip;
+    const double R2 = kernel().radius2(), rhoW2 = rho0_ * rho0_;
+    const Vec<D> g = scene_.gravity;
+    const NeighbourList& list = s.lists(s.firstWall + w, s.self);
+    const PeriodicImage<D, PER> image(*scene_.grid);
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     out.resize(n);
 #pragma omp parallel for schedule(static)
@@ -330,7 +286,7 @@ template <int D> template <bool PER> void SoilSolver<D>::wallStress(std::size_t 
             const Vec<D> dxv = image(xi, sx[j]);
             const double r2 = dxv.squaredNorm(), in = r2 < R2 ? 1.0 : 0.0;
             double wk, F;
-            kernel_.eval(r2 < R2 ? r2 : 0.0, wk, F);
+            kernel().eval(r2 < R2 ? r2 : 0.0, wk, F);
             wk *= in;
             wsum += wk;
             sigma += wk * loadTensor<D>(comp, j);
@@ -362,40 +318,40 @@ template <int D> template <bool PER> void SoilSolver<D>::wallStress(std::size_t 
     }
 }
 
-template <int D> template <bool PER> void SoilSolver<D>::soilRates() {
-    const auto& x = soil_.position();
-    const auto& v = soil_.vector("velocity");
-    const auto& rho = soil_.scalar("density");
-    const auto& m = soil_.scalar("mass");
-    auto& acc = soil_.vector("acceleration");
-    auto& drho = soil_.scalar("densityRate");
-    const double h = kernel_.h(), eta2 = 0.01 * h * h, R2 = kernel_.radius2();
+template <int D> template <bool PER> void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
+    const auto& x = s.set.position();
+    const auto& v = s.set.vector("velocity");
+    const auto& rho = s.set.scalar("density");
+    const auto& m = s.set.scalar("mass");
+    auto& acc = s.set.vector("acceleration");
+    auto& drho = s.set.scalar("densityRate");
+    const double h = kernel().h(), eta2 = 0.01 * h * h, R2 = kernel().radius2();
     const double alpha = av_.alpha, beta = av_.beta, c = soundSpeed_;
     const bool av = av_.active(), avWalls = av && av_.walls;
     const bool stressTerm = artificialStress_.active();
     const bool diffuse = stressDiffusion_.active();
     const double diffusion = 2.0 * stressDiffusion_.delta * h * soundSpeed_;
-    const auto sigma = stressColumns<D>(std::as_const(soil_));
+    const auto sigma = stressColumns<D>(std::as_const(s.set));
     stressDiffusionRate_.assign(diffuse ? x.size() : 0, Tensor3::Zero());
     const int exponent = artificialStress_.exponent;
     double w0 = 1.0, unusedF;
-    kernel_.eval(dx_ * dx_, w0, unusedF);
-    const Vec<D> g = gravity_;
-    const double damp = damping() ? dampingCoefficient_ : 0.0;
+    kernel().eval(scene_.dx * scene_.dx, w0, unusedF);
+    const Vec<D> g = scene_.gravity;
+    const double damp = damping(s.time) ? dampingCoefficient_ : 0.0;
     // The wall fields the loop reads, looked up once rather than per particle.
     struct WallFields {
         const Vec<D>*x, *v, *vMirror;
         const double* m;
     };
     std::vector<WallFields> walls;
-    for (const auto& set : walls_)
+    for (const auto& set : s.walls)
         walls.push_back({set.position().data(), set.vector("velocity").data(),
                          set.vector("mirrorVelocity").data(), set.scalar("mass").data()});
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     velocityGradient_.resize(n);
     maxMu_.resize(n);
-    const NeighbourList& own = lists_(0, 0);
-    const PeriodicImage<D, PER> image(grid_);
+    const NeighbourList& own = s.lists(s.self, s.self);
+    const PeriodicImage<D, PER> image(*scene_.grid);
     // Monaghan's artificial viscosity with the soil's sound speed, as a pressure-like term;
     // `in` (0 beyond the support) keeps skin entries out of the time step's mu maximum.
     auto viscous = [&](double vr, double r2, double rhoBar, double in, double& mui) {
@@ -407,7 +363,7 @@ template <int D> template <bool PER> void SoilSolver<D>::soilRates() {
     // exactly zero to every sum (every term carries F or W), with no branch per pair.
     auto kernelAt = [&](double r2, double& wk, double& F, double& in) {
         in = r2 < R2 ? 1.0 : 0.0;
-        kernel_.eval(r2 < R2 ? r2 : 0.0, wk, F);
+        kernel().eval(r2 < R2 ? r2 : 0.0, wk, F);
         wk *= in;
         F *= in;
     };
@@ -476,11 +432,11 @@ template <int D> template <bool PER> void SoilSolver<D>::soilRates() {
                 for (int q = 0; q < L::count; ++q) dsigma[q] -= k * (sigma[q][j] - sigmai[q]);
             }
         }
-        for (std::size_t w = 0; w < walls_.size(); ++w) {
+        for (std::size_t w = 0; w < s.walls.size(); ++w) {
             const Vec<D>*wx = walls[w].x, *wv = walls[w].v, *wvMirror = walls[w].vMirror;
             const double* wm = walls[w].m;
             const Mat* wS = wallStressOverRho2_[w].data();
-            const NeighbourList& list = lists_(0, 1 + w);
+            const NeighbourList& list = s.lists(s.self, s.firstWall + w);
             const std::uint32_t* wjs = list.begin(i);
             const std::size_t wcount = list.size(i);
             for (std::size_t t = 0; t < wcount; ++t) {
@@ -535,16 +491,16 @@ template <int D> template <bool PER> void SoilSolver<D>::soilRates() {
     }
 }
 
-template <int D> void SoilSolver<D>::constitutiveRates() {
-    const auto sigma = stressColumns<D>(std::as_const(soil_));
-    const auto rate = stressColumns<D>(soil_, true);
-    auto& plasticRate = soil_.scalar(rateName(kPlasticStrain));
+template <int D> void ElastoPlastic<D>::constitutiveRates(PhaseState<D>& s) {
+    const auto sigma = stressColumns<D>(std::as_const(s.set));
+    const auto rate = stressColumns<D>(s.set, true);
+    auto& plasticRate = s.set.scalar(rateName(kPlasticStrain));
     const bool evolves = dilatancy_->evolves();
-    const double* phi = hasVolumeFraction_ ? soil_.scalar(kVolumeFraction).data() : nullptr;
-    double* phiRate = evolves ? soil_.scalar(rateName(kVolumeFraction)).data() : nullptr;
-    const double dt = lastDt_;
+    const double* phi = hasVolumeFraction_ ? s.set.scalar(kVolumeFraction).data() : nullptr;
+    double* phiRate = evolves ? s.set.scalar(rateName(kVolumeFraction)).data() : nullptr;
+    const double dt = s.lastDt;
     const bool diffuse = stressDiffusion_.active();
-    const auto n = static_cast<std::ptrdiff_t>(soil_.size());
+    const auto n = static_cast<std::ptrdiff_t>(s.set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const DeformationRate d = deformation<D>(velocityGradient_[i]);
@@ -558,9 +514,9 @@ template <int D> void SoilSolver<D>::constitutiveRates() {
     }
 }
 
-template <int D> double SoilSolver<D>::stableTimeStep() const {
-    const auto& acc = soil_.vector("acceleration");
-    const double h = kernel_.h();
+template <int D> double ElastoPlastic<D>::stableTimeStep(const PhaseState<D>& s) const {
+    const auto& acc = s.set.vector("acceleration");
+    const double h = kernel().h();
     double amax2 = 0.0, mumax = 0.0;
     const auto n = static_cast<std::ptrdiff_t>(acc.size());
 #pragma omp parallel for schedule(static) reduction(max : amax2, mumax)
@@ -572,136 +528,46 @@ template <int D> double SoilSolver<D>::stableTimeStep() const {
     // Bui et al. 2008) and the force limit.
     const double dt =
         std::min(h / (soundSpeed_ + mumax), std::sqrt(h / std::sqrt(std::max(amax2, 1e-300))));
-    return schemes_.cfl * dt;
+    return scene_.cfl * dt;
 }
 
-template <int D> double SoilSolver<D>::estimatedTimeStep() const {
-    const double h = kernel_.h();
+template <int D> double ElastoPlastic<D>::estimatedTimeStep() const {
+    const double h = kernel().h();
     double dt = h / soundSpeed_;
-    if (gravity_.norm() > 0) dt = std::min(dt, std::sqrt(h / gravity_.norm()));
-    return schemes_.cfl * dt;
+    if (scene_.gravity.norm() > 0) dt = std::min(dt, std::sqrt(h / scene_.gravity.norm()));
+    return scene_.cfl * dt;
 }
 
-template <int D> bool SoilSolver<D>::damping() const {
-    return dampingCoefficient_ > 0 && (dampingEndTime_ == 0 || time_ < dampingEndTime_);
+template <int D> bool ElastoPlastic<D>::damping(double time) const {
+    return dampingCoefficient_ > 0 && (dampingEndTime_ == 0 || time < dampingEndTime_);
 }
 
-template <int D> void SoilSolver<D>::stateChanged() {
-    for (auto& xi : soil_.position()) grid_.wrap(xi);
-    if (checks_.removeEscaped) removeEscaped(soil_, "phase", grid_);
-    checkParticles();
-    const auto comp = stressColumns<D>(soil_);
-    auto& plastic = soil_.scalar(kPlasticStrain);
-    auto& pressure = soil_.scalar("pressure");
-    auto& psiField = soil_.scalar("psi");
+template <int D> void ElastoPlastic<D>::stateChanged(PhaseState<D>& s) {
+    const auto comp = stressColumns<D>(s.set);
+    auto& plastic = s.set.scalar(kPlasticStrain);
+    auto& pressure = s.set.scalar("pressure");
+    auto& psiField = s.set.scalar("psi");
     const bool evolves = dilatancy_->evolves();
-    const double* phi = hasVolumeFraction_ ? soil_.scalar(kVolumeFraction).data() : nullptr;
-    const auto n = static_cast<std::ptrdiff_t>(soil_.size());
+    const double* phi = hasVolumeFraction_ ? s.set.scalar(kVolumeFraction).data() : nullptr;
+    const auto n = static_cast<std::ptrdiff_t>(s.set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const double psi = evolves ? dilatancy_->angle(phi[i]) : 0.0;
-        Tensor3 s = loadTensor<D>(comp, i);
-        plastic[i] += law_->returnToYieldSurface(s, psi);
-        storeTensor<D>(comp, i, s);
-        pressure[i] = -s.trace() / 3.0;
+        Tensor3 sigma = loadTensor<D>(comp, i);
+        plastic[i] += law_->returnToYieldSurface(sigma, psi);
+        storeTensor<D>(comp, i, sigma);
+        pressure[i] = -sigma.trace() / 3.0;
         psiField[i] = psi;
     }
 }
 
-template <int D> void SoilSolver<D>::checkParticles() const {
-    const double minDensity = checks_.minDensityRatio * rho0_;
-    checkSet(soil_, "phase", grid_, minDensity);
-    for (const auto& w : walls_) checkSet(w, "wall set", grid_, minDensity);
-}
-
-template <int D> double SoilSolver<D>::advance(double dtMax) {
-    const auto start = PhaseTimes::Clock::now();
-    auto rates = [&] {
-        double s = 0.0;
-        for (Phase p : {Phase::neighbours, Phase::wallLoop, Phase::soilLoop, Phase::soilLaw})
-            s += times_.seconds(p);
-        return s;
-    };
-    const double ratesBefore = rates();
-    const bool fixed = requestedTimeStep_ > 0 && requestedTimeStep_ < dtMax;
-    const double dt = schemes_.integrator->advance(*this, fixed ? requestedTimeStep_ : dtMax);
-    // Integration = the step minus its rate evaluations (updates, plastic return, checks).
-    times_.add(Phase::integration,
-               std::chrono::duration<double>(PhaseTimes::Clock::now() - start).count() -
-                   (rates() - ratesBefore));
-    ++steps_;
-    if (fixed && dt < requestedTimeStep_ * (1.0 - 1e-12)) reportReducedStep(dt, requestedTimeStep_);
-    lastDt_ = dt;
-    time_ += dt;
-    return dt;
-}
-
-template <int D> SoilSolver<D>::~SoilSolver() {
-    times_.writeIfRequested(phaseName_.c_str(), particleCount(), steps_);
-}
-
-template <int D> void SoilSolver<D>::reportReducedStep(double dt, double requested) {
-    // A fixed step above the stability limit is never run as asked: it would blow up.
-    if (reducedSteps_++ == 0)
-        info("Warning: system/sphSchemes: soil.timeStep {:.4g} s exceeds the stable time step "
-             "{:.4g} s of this scene (cfl {} x h / (sound speed sqrt(E/rho0) = {:.4g} m/s), and "
-             "the force limit): steps are reduced to the stable one",
-             requested, dt, schemes_.cfl, soundSpeed_);
-}
-
-template <int D> void SoilSolver<D>::write(PvdCollection& pvd, double time, int index) const {
-    ScopedPhase timer(times_, Phase::output);
-    namespace fs = std::filesystem;
-    std::vector<std::pair<std::string, std::string>> files;
-    const TensorOutput stressOut{
-        "stress", D == 2 ? std::array<std::string, 9>{"stress_xx", "stress_xy", "", "stress_xy",
-                                                      "stress_yy", "", "", "", "stress_zz"}
-                         : std::array<std::string, 9>{"stress_xx", "stress_xy", "stress_xz",
-                                                      "stress_xy", "stress_yy", "stress_yz",
-                                                      "stress_xz", "stress_yz", "stress_zz"}};
-    auto one = [&](const ParticleSet<D>& set, std::vector<std::string> scalars) {
-        fs::create_directories(fs::path(pvd.dir()) / set.name());
-        std::string rel = fmt::format("{}/{}_{:06d}.vtp", set.name(), set.name(), index);
-        writeVtp<D>((fs::path(pvd.dir()) / rel).string(), set, scalars, {"velocity"}, {stressOut});
-        files.emplace_back(set.name(), rel);
-    };
-    std::vector<std::string> scalars = {"pressure", "density", "mass", kPlasticStrain, "psi"};
-    if (hasVolumeFraction_) scalars.push_back(kVolumeFraction);
-    one(soil_, scalars);
-    for (const auto& w : walls_) one(w, {"mass"});
-    pvd.add(time, files);
-}
-
-template <int D> std::size_t SoilSolver<D>::particleCount() const {
-    std::size_t n = soil_.size();
-    for (const auto& w : walls_) n += w.size();
-    return n;
-}
-
-template <int D> std::vector<BlockCount> SoilSolver<D>::blocks() const {
-    std::vector<BlockCount> out{{soil_.name(), "phase " + phaseName_, soil_.size()}};
-    for (const auto& b : blocks_) out.push_back({"  " + b.name, "geometry block", b.particles});
-    for (std::size_t w = 0; w < walls_.size(); ++w)
-        out.push_back({walls_[w].name(),
-                       "wall (" + wallBcNames_[w] +
-                           (wallInteraction_[w].noSlip ? ", no-slip" : ", free-slip") + ")",
-                       walls_[w].size()});
-    return out;
-}
-
-template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
+template <int D>
+std::vector<std::string> ElastoPlastic<D>::describe(const std::string& name) const {
     std::vector<std::string> out;
-    out.push_back(fmt::format("Scene: {}D, phases: {} (elastoPlastic, dry), wall sets: {}", D,
-                              phaseName_, walls_.size()));
     out.push_back(fmt::format("  {}: law {}; rho0 {} kg/m^3, sound speed sqrt(E/rho0) = {:.4g} m/s",
-                              phaseName_, law_->describe(), rho0_, soundSpeed_));
-    out.push_back(fmt::format("  dilatancy closure {}{}", dilatancyName_,
+                              name, law_->describe(), rho0_, soundSpeed_));
+    out.push_back(fmt::format("  {} dilatancy closure {}{}", name, dilatancyName_,
                               hasVolumeFraction_ ? fmt::format(", phi0 {}", phi0_) : ""));
-    out.push_back(
-        fmt::format("  kernel {} with h = {} dx = {:.6g} m (dx = {:.6g} m), support {:.6g} m",
-                    schemes_.kernelName, schemes_.hdx, kernel_.h(), dx_, kernel_.supportRadius()));
-    out.push_back(
-        fmt::format("  time integration {}, cfl {}", schemes_.integratorName, schemes_.cfl));
     std::vector<std::string> terms = {"continuity", "stress divergence", "Jaumann stress rate"};
     if (law_->yields()) terms.push_back("plastic return (tension cracking, stress scaling)");
     if (dilatancy_->evolves()) terms.push_back("dilatancy (volume fraction)");
@@ -718,8 +584,8 @@ template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
         terms.push_back(fmt::format(
             "damping {} 1/s{}", dampingCoefficient_,
             dampingEndTime_ > 0 ? fmt::format(" until t = {} s", dampingEndTime_) : ""));
-    if (gravity_.norm() > 0) terms.push_back("gravity");
-    out.push_back(fmt::format("  active terms: {}", fmt::join(terms, ", ")));
+    if (scene_.gravity.norm() > 0) terms.push_back("gravity");
+    out.push_back(fmt::format("  {} active terms: {}", name, fmt::join(terms, ", ")));
     return out;
 }
 
@@ -728,33 +594,33 @@ template <int D> std::vector<std::string> SoilSolver<D>::describe() const {
 // constitutive rates use it), the once-only warning's counter, and the neighbour lists with the
 // positions they were built at (rebuilding them on restart would re-sort the soil and change the
 // order of the sums).
-template <int D> void SoilSolver<D>::saveState(CheckpointWriter& out) const {
-    out.set(soil_);
-    for (const auto& w : walls_) out.set(w);
-    out.integer("SoilSolver.nextId", nextId_);
-    out.scalar("SoilSolver.time", time_);
-    out.scalar("SoilSolver.lastDt", lastDt_);
-    out.integer("SoilSolver.reducedSteps", reducedSteps_);
-    schemes_.integrator->saveState(out);
-    lists_.save(out, "SoilSolver.neighbourLists");
+template <int D> TensorOutput ElastoPlastic<D>::stressOutput() {
+    return {"stress", D == 2 ? std::array<std::string, 9>{"stress_xx", "stress_xy", "", "stress_xy",
+                                                          "stress_yy", "", "", "", "stress_zz"}
+                             : std::array<std::string, 9>{"stress_xx", "stress_xy", "stress_xz",
+                                                          "stress_xy", "stress_yy", "stress_yz",
+                                                          "stress_xz", "stress_yz", "stress_zz"}};
 }
 
-template <int D> void SoilSolver<D>::loadState(CheckpointReader& in) {
-    in.set(soil_);
-    for (auto& w : walls_) in.set(w);
-    nextId_ = in.integer("SoilSolver.nextId");
-    time_ = in.scalar("SoilSolver.time");
-    lastDt_ = in.scalar("SoilSolver.lastDt");
-    reducedSteps_ = in.integer("SoilSolver.reducedSteps");
-    schemes_.integrator->loadState(in);
-    lists_.load(in, "SoilSolver.neighbourLists");
+template <int D> MaterialOutput ElastoPlastic<D>::output() const {
+    MaterialOutput out{
+        {"pressure", "density", "mass", kPlasticStrain, "psi"}, {"velocity"}, {stressOutput()}};
+    if (hasVolumeFraction_) out.scalars.push_back(kVolumeFraction);
+    return out;
 }
 
-template <int D> std::string SoilSolver<D>::timeStepLimit() const {
-    return largestMagnitude(soil_, "acceleration", "phase");
+template <int D> MaterialOutput ElastoPlastic<D>::wallOutput() const {
+    return {{"mass"}, {"velocity"}, {stressOutput()}};
 }
 
-template class SoilSolver<2>;
-template class SoilSolver<3>;
+template <int D> std::string ElastoPlastic<D>::timeStepLimit(const ParticleSet<D>& phase) const {
+    return largestMagnitude(phase, "acceleration", "phase");
+}
+
+template class ElastoPlastic<2>;
+template class ElastoPlastic<3>;
+
+TFSPH_REGISTER_DIM(Material, ElastoPlastic, "elastoPlastic",
+                   "soil: elasto-plastic continuum with a soil law (Eqs. 10-17, 22)")
 
 } // namespace tfsph

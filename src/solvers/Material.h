@@ -1,0 +1,102 @@
+#pragma once
+// The material of a phase (constant/phaseProperties phases.<name>.material): what its particles
+// are and the physics among them and against the walls: water is `weaklyCompressible` (Eqs. 9,
+// 18), soil `elastoPlastic` (Eqs. 10-17, 22). The scene (Scene.h) owns the particles, the wall
+// sets, the grid, the neighbour lists, the clock and the integrator; a material adds its fields
+// to its phase and to the walls, starts its blocks, evaluates its rates over the scene's lists
+// and gives its time-step limit. The scene calls it once per phase and stage, never per particle
+// or pair; a material from a plugin registers like any model (TFSPH_REGISTER_DIM(Material, ...)).
+
+#include "boundaries/BoundaryCondition.h"
+#include "core/CellList.h"
+#include "core/Dictionary.h"
+#include "core/ParticleSet.h"
+#include "io/VtkOutput.h"
+#include "models/kernels/KernelTable.h"
+#include "solvers/NeighbourLists.h"
+#include "solvers/PhaseTimes.h"
+
+#include <string>
+#include <vector>
+
+namespace tfsph {
+
+class CheckpointReader;
+class CheckpointWriter;
+
+/// The fixed facts of a scene that a material reads once, after the scene has built them.
+template <int D> struct SceneFacts {
+    const KernelTable* kernel;
+    const Grid<D>* grid;
+    Vec<D> gravity;
+    double dx, cfl;
+};
+
+/// One phase and what its sums run against, for one stage of one step.
+template <int D> struct PhaseState {
+    ParticleSet<D>& set;
+    std::vector<ParticleSet<D>>& walls;
+    const std::vector<WallInteraction>& wallInteraction;
+    const NeighbourLists<D>& lists;
+    std::size_t self;      ///< the phase's set in `lists`
+    std::size_t firstWall; ///< wall set w is set firstWall + w of `lists`
+    PhaseTimes& times;
+    double time;   ///< the scene's clock [s]
+    double lastDt; ///< the step before this one [s] (the estimate before the first step)
+};
+
+/// What a material writes of its phase and of the walls.
+struct MaterialOutput {
+    std::vector<std::string> scalars, vectors;
+    std::vector<TensorOutput> tensors;
+};
+
+template <int D> class Material {
+public:
+    static const char* category() { return "material"; }
+    virtual ~Material() = default;
+
+    /// Reads the phase's own schemes (system/sphSchemes phases.<name>, with the defaults of the
+    /// material) once the scene's kernel, grid and spacing exist.
+    virtual void configure(const Dictionary& schemes, const SceneFacts<D>& scene) = 0;
+    /// Adds the fields of the phase and those every wall set carries for it.
+    virtual void addFields(ParticleSet<D>& phase) = 0;
+    virtual void addWallFields(ParticleSet<D>& wall) = 0;
+    /// A geometry block of this phase became particles [first, last) of the phase: reads the
+    /// block's keys of this material (initial stress, hydrostatic start, ...).
+    virtual void startBlock(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
+                            std::size_t last) = 0;
+    /// Every block and wall set exists: initial densities and masses.
+    virtual void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) = 0;
+
+    /// Scalar fields the integrator advances like the density, each by its "<field>Rate".
+    virtual std::vector<std::string> integratedScalars() const = 0;
+    /// Whether the walls' density evolves by the continuity equation of this phase.
+    virtual bool integratesWallDensity() const = 0;
+
+    /// After positions or densities changed: the per-particle state (EOS, plastic return).
+    virtual void stateChanged(PhaseState<D>& s) = 0;
+    /// "acceleration", "densityRate" and the rates of integratedScalars() at the current state.
+    virtual void computeRates(PhaseState<D>& s) = 0;
+    /// The largest stable step for the rates last computed, and its estimate before the run.
+    virtual double stableTimeStep(const PhaseState<D>& s) const = 0;
+    virtual double estimatedTimeStep() const = 0;
+    /// A fixed time step the phase asks for (0: adaptive), and the key that asks for it.
+    virtual double requestedTimeStep() const { return 0.0; }
+    /// The reference density rho0 (the collapse check's scale) and the sound speed in the step
+    /// limit, for messages.
+    virtual double referenceDensity() const = 0;
+    virtual double soundSpeed() const = 0;
+
+    virtual MaterialOutput output() const = 0;
+    virtual MaterialOutput wallOutput() const = 0;
+    /// Lines of the scene report for phase `name`: its models and active terms.
+    virtual std::vector<std::string> describe(const std::string& name) const = 0;
+    /// For a collapsed time step: the particles that limit it.
+    virtual std::string timeStepLimit(const ParticleSet<D>& phase) const = 0;
+    /// State outside the particle fields that outlives a step, as records under `prefix`.
+    virtual void saveState(CheckpointWriter&, const std::string&) const {}
+    virtual void loadState(CheckpointReader&, const std::string&) {}
+};
+
+} // namespace tfsph

@@ -1,0 +1,335 @@
+#include "solvers/Scene.h"
+
+#include "core/Checkpoint.h"
+#include "core/Defaults.h"
+#include "core/Log.h"
+#include "core/Registry.h"
+#include "io/VtkOutput.h"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+namespace tfsph {
+
+template <int D> Scene<D>::Scene(const Case& c) : checks_(c.controlDict()) {
+    gravity_ = c.phaseProperties().getVec<D>("gravity");
+    schemes_ = readCommonSchemes<D>(c.sphSchemes());
+    dx_ = c.geometry().get<double>("particleSpacing", allowed::positive());
+    kernel_ = KernelTable(*schemes_.kernel, schemes_.hdx * dx_, D);
+    grid_ =
+        buildGrid<D>(c.geometry().sub("domain"), c.boundaryConditions(), kernel_.supportRadius());
+    readPhases(c);
+    buildParticles(c);
+    schemes_.integrator->prepare(*this);
+    lastDt_ = estimatedTimeStep();
+    stateChanged();
+}
+
+template <int D> void Scene<D>::readPhases(const Case& c) {
+    const std::vector<PhaseDefinition> definitions = tfsph::readPhases(c);
+    if (definitions.size() > 1)
+        c.phaseProperties().sub("phases").fail(
+            definitions[1].name,
+            fmt::format("a scene of several phases ({} and {}) needs the two-fluid water-soil "
+                        "coupling, which is not built yet; run one phase on its own",
+                        definitions[0].name, definitions[1].name));
+    for (const auto& p : definitions)
+        phases_.push_back(
+            ScenePhase{p.name,
+                       p.material,
+                       ParticleSet<D>(p.name),
+                       Registry<Material<D>>::instance().create(p.properties, "material"),
+                       {}});
+    const SceneFacts<D> facts{&kernel_, &grid_, gravity_, dx_, schemes_.cfl};
+    for (std::size_t k = 0; k < phases_.size(); ++k)
+        phases_[k].material->configure(definitions[k].schemes, facts);
+}
+
+template <int D> void Scene<D>::buildParticles(const Case& c) {
+    const Dictionary& geometry = c.geometry();
+    const int layers = static_cast<int>(std::ceil(kernel_.supportRadius() / dx_ - 1e-9));
+    const ShapeContext ctx{dx_, layers};
+    for (auto& p : phases_) p.material->addFields(p.set);
+    buildBlocks(geometry, ctx);
+    buildWalls(geometry, c.boundaryConditions(), ctx);
+    for (auto& p : phases_) p.material->start(p.set, walls_);
+    checkParticles();
+    std::vector<ParticleSet<D>*> moving, fixed;
+    for (auto& p : phases_) {
+        checkOverlap<D>(grid_, p.set, walls_, dx_);
+        moving.push_back(&p.set);
+    }
+    for (auto& w : walls_) fixed.push_back(&w);
+    // No self pairs: every sum of a particle runs over its neighbours (a self pair would add
+    // exactly zero to each, at the cost of a pair).
+    lists_.attach(grid_, kernel_.supportRadius(), moving, fixed, false);
+}
+
+template <int D> void Scene<D>::buildBlocks(const Dictionary& geometry, const ShapeContext& ctx) {
+    std::vector<std::string> names;
+    for (const auto& p : phases_) names.push_back(p.name);
+    const YAML::Node geometryDefaults = Defaults::dictionary("geometry");
+    for (const auto& block : geometry.list("blocks", geometryDefaults["blockEntry"])) {
+        const auto phaseName = block.get<std::string>("phase");
+        auto it = std::find_if(phases_.begin(), phases_.end(),
+                               [&](const ScenePhase& p) { return p.name == phaseName; });
+        if (it == phases_.end())
+            block.fail("phase", fmt::format("unknown phase '{}'; phases of this case: {}",
+                                            phaseName, fmt::join(names, ", ")));
+        auto pts = Registry<Shape<D>>::instance().create(block, "shape")->generate(ctx);
+        const auto name = block.get<std::string>("name");
+        if (pts.empty())
+            block.fail("name", fmt::format("block '{}' holds no particles (is it smaller than "
+                                           "particleSpacing?)",
+                                           name));
+        checkInsideDomain(grid_, block, name, pts);
+        const std::size_t first = it->set.size();
+        it->set.append(pts, nextId_);
+        nextId_ += static_cast<Index>(pts.size());
+        it->material->startBlock(it->set, block, first, it->set.size());
+        it->blocks.push_back({name, first, it->set.size()});
+    }
+    for (const auto& p : phases_)
+        if (p.set.size() == 0)
+            geometry.fail("blocks",
+                          fmt::format("no particles of phase '{}': no block names it", p.name));
+}
+
+template <int D>
+void Scene<D>::buildWalls(const Dictionary& geometry, const Dictionary& bcs,
+                          const ShapeContext& ctx) {
+    std::vector<std::string> reserved;
+    for (const auto& p : phases_) reserved.push_back(p.name);
+    auto walls = buildWallSets<D>(geometry, bcs, ctx, grid_, reserved, nextId_);
+    walls_ = std::move(walls.sets);
+    wallInteraction_ = std::move(walls.interaction);
+    wallBcNames_ = std::move(walls.bcNames);
+    for (auto& w : walls_)
+        for (auto& p : phases_) p.material->addWallFields(w);
+}
+
+template <int D> PhaseState<D> Scene<D>::state(std::size_t k) const {
+    // The materials' stages take the scene's sets by reference; the const stages (time-step
+    // limits) only read them.
+    auto& self = const_cast<Scene<D>&>(*this);
+    return {self.phases_[k].set,
+            self.walls_,
+            wallInteraction_,
+            lists_,
+            k,
+            phases_.size(),
+            times_,
+            time_,
+            lastDt_};
+}
+
+template <int D> std::vector<IntegratedSet<D>> Scene<D>::integratedSets() {
+    std::vector<IntegratedSet<D>> out;
+    bool wallDensity = false;
+    for (auto& p : phases_) {
+        out.push_back({&p.set, true, p.material->integratedScalars()});
+        wallDensity = wallDensity || p.material->integratesWallDensity();
+    }
+    if (wallDensity)
+        for (auto& w : walls_) out.push_back({&w, false});
+    return out;
+}
+
+template <int D> void Scene<D>::computeRates() {
+    {
+        ScopedPhase t(times_, Phase::neighbours);
+        lists_.update();
+    }
+    for (std::size_t k = 0; k < phases_.size(); ++k) {
+        PhaseState<D> s = state(k);
+        phases_[k].material->computeRates(s);
+    }
+}
+
+template <int D> double Scene<D>::stableTimeStep() const {
+    double dt = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < phases_.size(); ++k)
+        dt = std::min(dt, phases_[k].material->stableTimeStep(state(k)));
+    return dt;
+}
+
+template <int D> double Scene<D>::estimatedTimeStep() const {
+    double dt = std::numeric_limits<double>::infinity();
+    for (const auto& p : phases_) dt = std::min(dt, p.material->estimatedTimeStep());
+    return dt;
+}
+
+template <int D> void Scene<D>::stateChanged() {
+    for (auto& p : phases_) {
+        for (auto& xi : p.set.position()) grid_.wrap(xi);
+        if (checks_.removeEscaped) removeEscaped(p.set, "phase", grid_);
+    }
+    checkParticles();
+    for (std::size_t k = 0; k < phases_.size(); ++k) {
+        PhaseState<D> s = state(k);
+        phases_[k].material->stateChanged(s);
+    }
+}
+
+template <int D> void Scene<D>::checkParticles() const {
+    double wallDensity = std::numeric_limits<double>::infinity();
+    for (const auto& p : phases_) {
+        const double rho0 = p.material->referenceDensity();
+        checkSet(p.set, "phase", grid_, checks_.minDensityRatio * rho0);
+        wallDensity = std::min(wallDensity, rho0);
+    }
+    for (const auto& w : walls_)
+        checkSet(w, "wall set", grid_, checks_.minDensityRatio * wallDensity);
+}
+
+template <int D> double Scene<D>::requestedTimeStep() const {
+    double dt = 0.0;
+    for (const auto& p : phases_) {
+        const double r = p.material->requestedTimeStep();
+        if (r > 0) dt = dt > 0 ? std::min(dt, r) : r;
+    }
+    return dt;
+}
+
+template <int D> double Scene<D>::advance(double dtMax) {
+    const auto start = PhaseTimes::Clock::now();
+    const double ratesBefore = times_.rateSeconds();
+    const double requested = requestedTimeStep();
+    const bool fixed = requested > 0 && requested < dtMax;
+    const double dt = schemes_.integrator->advance(*this, fixed ? requested : dtMax);
+    if (fixed && dt < requested * (1.0 - 1e-12)) reportReducedStep(dt, requested);
+    // Integration = the step minus its rate evaluations (updates, EOS, checks).
+    times_.add(Phase::integration,
+               std::chrono::duration<double>(PhaseTimes::Clock::now() - start).count() -
+                   (times_.rateSeconds() - ratesBefore));
+    lastDt_ = dt;
+    time_ += dt;
+    ++steps_;
+    return dt;
+}
+
+template <int D> void Scene<D>::reportReducedStep(double dt, double requested) {
+    // A fixed step above the stability limit is never run as asked: it would blow up.
+    if (reducedSteps_++ > 0) return;
+    for (const auto& p : phases_)
+        if (p.material->requestedTimeStep() == requested)
+            info(
+                "Warning: system/sphSchemes: phases.{}.timeStep {:.4g} s exceeds the stable time "
+                "step {:.4g} s of this scene (cfl {} x h / (sound speed {:.4g} m/s), and the force "
+                "limit): steps are reduced to the stable one",
+                p.name, requested, dt, schemes_.cfl, p.material->soundSpeed());
+}
+
+template <int D> Scene<D>::~Scene() {
+    std::vector<std::string> names;
+    for (const auto& p : phases_) names.push_back(p.name);
+    times_.writeIfRequested(fmt::format("{}", fmt::join(names, "+")).c_str(), particleCount(),
+                            steps_);
+}
+
+template <int D> void Scene<D>::write(PvdCollection& pvd, double time, int index) const {
+    ScopedPhase timer(times_, Phase::output);
+    namespace fs = std::filesystem;
+    std::vector<std::pair<std::string, std::string>> blocks;
+    auto one = [&](const ParticleSet<D>& set, const MaterialOutput& out) {
+        fs::create_directories(fs::path(pvd.dir()) / set.name());
+        std::string rel = fmt::format("{}/{}_{:06d}.vtp", set.name(), set.name(), index);
+        writeVtp<D>((fs::path(pvd.dir()) / rel).string(), set, out.scalars, out.vectors,
+                    out.tensors);
+        blocks.emplace_back(set.name(), rel);
+    };
+    MaterialOutput wall;
+    for (const auto& p : phases_) {
+        one(p.set, p.material->output());
+        const MaterialOutput w = p.material->wallOutput();
+        wall.scalars.insert(wall.scalars.end(), w.scalars.begin(), w.scalars.end());
+        wall.vectors.insert(wall.vectors.end(), w.vectors.begin(), w.vectors.end());
+        wall.tensors.insert(wall.tensors.end(), w.tensors.begin(), w.tensors.end());
+    }
+    for (const auto& w : walls_) one(w, wall);
+    pvd.add(time, blocks);
+}
+
+template <int D> std::size_t Scene<D>::particleCount() const {
+    std::size_t n = 0;
+    for (const auto& p : phases_) n += p.set.size();
+    for (const auto& w : walls_) n += w.size();
+    return n;
+}
+
+template <int D> std::vector<BlockCount> Scene<D>::blocks() const {
+    std::vector<BlockCount> out;
+    for (const auto& p : phases_) {
+        out.push_back({p.set.name(), "phase " + p.name, p.set.size()});
+        for (const auto& b : p.blocks)
+            out.push_back({"  " + b.name, "geometry block", b.last - b.first});
+    }
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        out.push_back({walls_[w].name(),
+                       "wall (" + wallBcNames_[w] +
+                           (wallInteraction_[w].noSlip ? ", no-slip" : ", free-slip") + ")",
+                       walls_[w].size()});
+    return out;
+}
+
+template <int D> std::vector<std::string> Scene<D>::describe() const {
+    std::vector<std::string> phases;
+    for (const auto& p : phases_) phases.push_back(fmt::format("{} ({})", p.name, p.materialName));
+    std::vector<std::string> out;
+    out.push_back(fmt::format("Scene: {}D, phases: {}, wall sets: {}", D, fmt::join(phases, ", "),
+                              walls_.size()));
+    out.push_back(
+        fmt::format("  kernel {} with h = {} dx = {:.6g} m (dx = {:.6g} m), support {:.6g} m",
+                    schemes_.kernelName, schemes_.hdx, kernel_.h(), dx_, kernel_.supportRadius()));
+    out.push_back(
+        fmt::format("  time integration {}, cfl {}", schemes_.integratorName, schemes_.cfl));
+    for (const auto& p : phases_) {
+        const auto lines = p.material->describe(p.name);
+        out.insert(out.end(), lines.begin(), lines.end());
+    }
+    std::vector<std::string> per;
+    for (int d = 0; d < D; ++d)
+        if (grid_.periodic(d)) per.push_back(std::string(1, "xyz"[d]));
+    if (!per.empty()) out.push_back(fmt::format("  periodic axes: {}", fmt::join(per, ", ")));
+    return out;
+}
+
+// Besides the sets (every field, integrator copies included), the state that outlives a step:
+// the next id, the clock and the last step (the soil's law uses it), the once-only warning's
+// counter, the integrator's own state, the neighbour lists (rebuilding them on restart would
+// re-sort the particles and change the order of the sums) and each material's records.
+template <int D> void Scene<D>::saveState(CheckpointWriter& out) const {
+    for (const auto& p : phases_) out.set(p.set);
+    for (const auto& w : walls_) out.set(w);
+    out.integer("Scene.nextId", nextId_);
+    out.scalar("Scene.time", time_);
+    out.scalar("Scene.lastDt", lastDt_);
+    out.integer("Scene.reducedSteps", reducedSteps_);
+    schemes_.integrator->saveState(out);
+    lists_.save(out, "Scene.neighbourLists");
+    for (const auto& p : phases_) p.material->saveState(out, "Scene." + p.name);
+}
+
+template <int D> void Scene<D>::loadState(CheckpointReader& in) {
+    for (auto& p : phases_) in.set(p.set);
+    for (auto& w : walls_) in.set(w);
+    nextId_ = in.integer("Scene.nextId");
+    time_ = in.scalar("Scene.time");
+    lastDt_ = in.scalar("Scene.lastDt");
+    reducedSteps_ = in.integer("Scene.reducedSteps");
+    schemes_.integrator->loadState(in);
+    lists_.load(in, "Scene.neighbourLists");
+    for (auto& p : phases_) p.material->loadState(in, "Scene." + p.name);
+}
+
+template <int D> std::string Scene<D>::timeStepLimit() const {
+    std::vector<std::string> parts;
+    for (const auto& p : phases_) parts.push_back(p.material->timeStepLimit(p.set));
+    return fmt::format("{}", fmt::join(parts, "; "));
+}
+
+template class Scene<2>;
+template class Scene<3>;
+
+} // namespace tfsph

@@ -1,0 +1,119 @@
+#pragma once
+// Soil as an elasto-plastic continuum (the seed paper's solid phase without water: Eq. 22 first
+// sum, Eqs. 10-17 and 27-28; Bui et al. 2008): continuity, momentum with the stress divergence,
+// the Jaumann stress rate of a registered soil law with its plastic return, an optional
+// dilatancy closure (Eqs. 7-8), artificial viscosity, artificial stress and stress diffusion,
+// against dynamic wall particles that carry the Adami stress and a mirrored velocity. The pair
+// loops gather over the scene's neighbour lists in double precision (the stresses span orders
+// of magnitude).
+
+#include "models/densityDiffusion/DensityDiffusion.h"
+#include "models/dilatancy/Dilatancy.h"
+#include "models/soil/ArtificialStress.h"
+#include "models/soil/SoilLaw.h"
+#include "models/viscosity/ArtificialViscosity.h"
+#include "solvers/Material.h"
+
+#include <array>
+#include <memory>
+
+namespace tfsph {
+
+/// Names of the stored components of a symmetric stress tensor: xx, yy, zz, xy in 2D (plane
+/// strain keeps zz), and xz, yz besides in 3D.
+template <int D> struct StressLayout {
+    static constexpr int count = D == 2 ? 4 : 6;
+    static constexpr std::array<const char*, 6> names = {"stress_xx", "stress_yy", "stress_zz",
+                                                         "stress_xy", "stress_xz", "stress_yz"};
+    static constexpr std::array<int, 6> row = {0, 1, 2, 0, 0, 1};
+    static constexpr std::array<int, 6> col = {0, 1, 2, 1, 2, 2};
+};
+
+/// The stress component arrays of a set (or their rates), looked up once per loop.
+template <int D, class Set> auto stressColumns(Set& set, bool rates = false) {
+    std::array<decltype(set.scalar("").data()), 6> c{};
+    for (int k = 0; k < StressLayout<D>::count; ++k) {
+        const std::string name = StressLayout<D>::names[k];
+        c[k] = set.scalar(rates ? name + "Rate" : name).data();
+    }
+    return c;
+}
+
+template <int D, class P> Tensor3 loadTensor(const std::array<P, 6>& c, std::size_t i) {
+    using L = StressLayout<D>;
+    Tensor3 t = Tensor3::Zero();
+    for (int k = 0; k < L::count; ++k) {
+        t(L::row[k], L::col[k]) = c[k][i];
+        t(L::col[k], L::row[k]) = c[k][i];
+    }
+    return t;
+}
+
+template <int D>
+void storeTensor(const std::array<double*, 6>& c, std::size_t i, const Tensor3& t) {
+    using L = StressLayout<D>;
+    for (int k = 0; k < L::count; ++k) c[k][i] = t(L::row[k], L::col[k]);
+}
+
+/// The stress tensor of particle i of an elastoPlastic phase (tension positive).
+template <int D> Tensor3 soilStress(const ParticleSet<D>& set, std::size_t i);
+
+template <int D> class ElastoPlastic final : public Material<D> {
+public:
+    using Mat = Eigen::Matrix<double, D, D>;
+    explicit ElastoPlastic(const Dictionary& properties);
+
+    void configure(const Dictionary& schemes, const SceneFacts<D>& scene) override;
+    void addFields(ParticleSet<D>& phase) override;
+    void addWallFields(ParticleSet<D>& wall) override;
+    void startBlock(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
+                    std::size_t last) override;
+    void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) override;
+    std::vector<std::string> integratedScalars() const override;
+    bool integratesWallDensity() const override { return false; }
+    void stateChanged(PhaseState<D>& s) override;
+    void computeRates(PhaseState<D>& s) override;
+    double stableTimeStep(const PhaseState<D>& s) const override;
+    double estimatedTimeStep() const override;
+    double requestedTimeStep() const override { return requestedTimeStep_; }
+    double referenceDensity() const override { return rho0_; }
+    double soundSpeed() const override { return soundSpeed_; }
+    MaterialOutput output() const override;
+    MaterialOutput wallOutput() const override;
+    std::vector<std::string> describe(const std::string& name) const override;
+    std::string timeStepLimit(const ParticleSet<D>& phase) const override;
+
+private:
+    const KernelTable& kernel() const { return *scene_.kernel; }
+    static TensorOutput stressOutput();
+    void addStressFields(ParticleSet<D>& set, bool rates);
+    void initialStress(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
+                       std::size_t last);
+    void addGeostaticStress(ParticleSet<D>& phase, const Dictionary& geostatic, std::size_t first,
+                            std::size_t last);
+    void prepareParticleTerms(const ParticleSet<D>& phase);
+    template <bool PER> void wallStress(PhaseState<D>& s, std::size_t w);
+    template <bool PER> void soilRates(PhaseState<D>& s);
+    void constitutiveRates(PhaseState<D>& s);
+    bool damping(double time) const;
+
+    std::string dilatancyName_, avName_, stressName_, stressDiffusionName_;
+    std::unique_ptr<SoilLaw> law_;
+    std::unique_ptr<Dilatancy> dilatancy_;
+    ArtificialViscosityCoefficients av_;
+    ArtificialStressCoefficients artificialStress_;
+    DensityDiffusionCoefficients stressDiffusion_;
+    double rho0_ = 0.0, soundSpeed_ = 0.0, phi0_ = 0.0;
+    bool hasVolumeFraction_ = false;
+    double dampingCoefficient_ = 0.0, dampingEndTime_ = 0.0;
+    double requestedTimeStep_ = 0.0; ///< phases.<name>.timeStep of sphSchemes; 0: adaptive
+    SceneFacts<D> scene_{};
+
+    // Per-particle terms of the current rate evaluation, computed once and read by every pair.
+    std::vector<Mat> stressOverRho2_, artificialStressTerm_, velocityGradient_;
+    std::vector<Tensor3> stressDiffusionRate_;
+    std::vector<std::vector<Mat>> wallStressOverRho2_;
+    std::vector<double> maxMu_;
+};
+
+} // namespace tfsph

@@ -1,0 +1,349 @@
+#include "solvers/materials/WeaklyCompressible.h"
+
+#include "core/Registry.h"
+#include "models/viscosity/LaminarViscosity.h"
+#include "solvers/ParticleChecks.h"
+#include "solvers/SceneSetup.h"
+
+#include <cmath>
+#include <limits>
+
+#include <omp.h>
+
+namespace tfsph {
+
+template <int D> WeaklyCompressible<D>::WeaklyCompressible(const Dictionary& water) {
+    const double rho0 = water.get<double>("rho0", allowed::positive());
+    const double c0 = water.get<double>("c0", allowed::positive());
+    Dictionary eosDict = water.sub("eos");
+    eos_ = Registry<EquationOfState>::instance().create(eosDict);
+    eosName_ = eosDict.get<std::string>("type");
+    eos_->setReference(rho0, c0);
+    Dictionary viscDict = water.sub("viscosity");
+    nu_ = Registry<LaminarViscosity>::instance().create(viscDict)->nu();
+    viscName_ = viscDict.get<std::string>("type");
+}
+
+template <int D>
+void WeaklyCompressible<D>::configure(const Dictionary& schemes, const SceneFacts<D>& scene) {
+    scene_ = scene;
+    Dictionary avDict = schemes.sub("artificialViscosity");
+    av_ = Registry<ArtificialViscosity>::instance().create(avDict)->coefficients();
+    avName_ = avDict.get<std::string>("type");
+    Dictionary diffDict = schemes.sub("densityDiffusion");
+    diffusion_ = Registry<DensityDiffusion>::instance().create(diffDict)->coefficients();
+    diffName_ = diffDict.get<std::string>("type");
+}
+
+template <int D> void WeaklyCompressible<D>::addFields(ParticleSet<D>& set) {
+    for (const char* f : {"density", "pressure", "soundSpeed", "densityRate"}) set.addScalar(f);
+    set.addVector("acceleration");
+}
+
+template <int D> void WeaklyCompressible<D>::addWallFields(ParticleSet<D>& wall) {
+    addFields(wall);
+    wall.addVector("noSlipVelocity");
+}
+
+template <int D>
+void WeaklyCompressible<D>::startBlock(ParticleSet<D>&, const Dictionary& block, std::size_t first,
+                                       std::size_t last) {
+    blocks_.push_back({first, last, block.get<bool>("hydrostatic")});
+}
+
+template <int D>
+void WeaklyCompressible<D>::start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) {
+    // Hydrostatic start below each block's surface (half a spacing above its top row):
+    // p = p0 + rho0 |g| depth, p0 the EOS's background pressure (0 for Tait); the walls take the
+    // pressure of the highest hydrostatic surface.
+    const Vec<D> gravity = scene_.gravity;
+    const double g = gravity.norm(), rho0 = eos_->rho0(), p0 = eos_->pressure(rho0);
+    const Vec<D> up = g > 0 ? Vec<D>(-gravity / g) : Vec<D>::Zero();
+    double wallSurface = -std::numeric_limits<double>::infinity();
+    auto& rho = phase.scalar("density");
+    const auto& x = phase.position();
+    for (const auto& b : blocks_) {
+        const double surface = blockSurface<D>(x, b.first, b.last, up, scene_.dx);
+        const bool hydro = b.hydrostatic && g > 0;
+        if (hydro) wallSurface = std::max(wallSurface, surface);
+        for (std::size_t i = b.first; i < b.last; ++i)
+            rho[i] = hydro ? eos_->density(p0 + rho0 * g * (surface - x[i].dot(up))) : rho0;
+    }
+    for (auto& w : walls) {
+        auto& wr = w.scalar("density");
+        const auto& wx = w.position();
+        for (std::size_t i = 0; i < wr.size(); ++i)
+            wr[i] = eos_->density(p0 + rho0 * g * std::max(0.0, wallSurface - wx[i].dot(up)));
+    }
+    // Mass consistent with the lattice: m = rho dx^D, so that V = m / rho = dx^D exactly and the
+    // kernel sums of the initial state carry no error from the hydrostatic compression.
+    const double volume = std::pow(scene_.dx, D);
+    std::vector<ParticleSet<D>*> all{&phase};
+    for (auto& w : walls) all.push_back(&w);
+    for (auto* set : all) {
+        auto& m = set->scalar("mass");
+        const auto& r = set->scalar("density");
+        for (std::size_t i = 0; i < m.size(); ++i) m[i] = r[i] * volume;
+    }
+    maxMu_.assign(phase.size(), 0.0);
+}
+
+template <int D> void WeaklyCompressible<D>::computeRates(PhaseState<D>& s) {
+    {
+        ScopedPhase t(s.times, Phase::neighbours);
+        copyPairFields(s.set, nullptr, fluidPair_);
+    }
+    {
+        ScopedPhase t(s.times, Phase::wallLoop);
+        wallPair_.resize(s.walls.size());
+        for (std::size_t w = 0; w < s.walls.size(); ++w) {
+            wallRates(s, w);
+            copyPairFields(s.walls[w], "noSlipVelocity", wallPair_[w]);
+        }
+    }
+    ScopedPhase t(s.times, Phase::fluidLoop);
+    const bool av = av_.active(), lam = nu_ > 0, diff = diffusion_.active();
+    if (av && lam && diff)
+        fluidRates<true, true, true>(s);
+    else if (av && lam)
+        fluidRates<true, true, false>(s);
+    else if (av && diff)
+        fluidRates<true, false, true>(s);
+    else if (av)
+        fluidRates<true, false, false>(s);
+    else if (lam && diff)
+        fluidRates<false, true, true>(s);
+    else if (lam)
+        fluidRates<false, true, false>(s);
+    else if (diff)
+        fluidRates<false, false, true>(s);
+    else
+        fluidRates<false, false, false>(s);
+}
+
+template <int D>
+void WeaklyCompressible<D>::copyPairFields(const ParticleSet<D>& set, const char* lamVelocity,
+                                           PairFields<D>& out) const {
+    const auto& x = set.position();
+    const auto& v = set.vector("velocity");
+    const Vec<D>* lam = lamVelocity ? set.vector(lamVelocity).data() : nullptr;
+    const auto& rho = set.scalar("density");
+    const auto& p = set.scalar("pressure");
+    const auto& c = set.scalar("soundSpeed");
+    const auto& m = set.scalar("mass");
+    const double rho0 = eos_->rho0();
+    out.resize(x.size(), lam != nullptr);
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+        out.set(i, x[i], v[i], lam ? lam + i : nullptr, rho[i], rho0, p[i], c[i], m[i]);
+}
+
+template <int D> PairConstants<D> WeaklyCompressible<D>::pairConstants() const {
+    const KernelTable& kernel = *scene_.kernel;
+    const Grid<D>& grid = *scene_.grid;
+    const double h = kernel.h(), c0 = eos_->c0();
+    const double hydro = diffusion_.hydrostaticCorrection ? eos_->rho0() / (c0 * c0) : 0.0;
+    PairConstants<D> k{kernel.floatSamples(),
+                       kernel.radius2(),
+                       static_cast<float>(h),
+                       static_cast<float>(0.01 * h * h),
+                       static_cast<float>(av_.alpha),
+                       static_cast<float>(av_.beta),
+                       static_cast<float>(nu_),
+                       static_cast<float>(2.0 * diffusion_.delta * h * c0),
+                       {},
+                       {},
+                       {},
+                       false};
+    for (int d = 0; d < D; ++d) {
+        k.hydro[d] = static_cast<float>(-hydro * scene_.gravity[d]);
+        k.period[d] = grid.periodic(d) ? grid.length(d) : 0.0;
+        k.half[d] =
+            grid.periodic(d) ? 0.5 * grid.length(d) : std::numeric_limits<double>::infinity();
+        k.periodic = k.periodic || grid.periodic(d);
+    }
+    return k;
+}
+
+template <int D>
+template <bool AV, bool LAM, bool DIFF>
+void WeaklyCompressible<D>::fluidRates(PhaseState<D>& s) {
+    auto& acc = s.set.vector("acceleration");
+    auto& drho = s.set.scalar("densityRate");
+    const PairConstants<D> k = pairConstants();
+    const Vec<D> gravity = scene_.gravity;
+    maxMu_.resize(acc.size());
+    const auto n = static_cast<std::ptrdiff_t>(acc.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        FluidSums<D> sums;
+        particleRates<AV, LAM, DIFF>(s, i, k, sums);
+        for (int d = 0; d < D; ++d) acc[i][d] = sums.a[d] + gravity[d];
+        drho[i] = sums.drho;
+        maxMu_[i] = sums.mu;
+    }
+}
+
+/// Calls f(std::integral_constant<bool, a>, std::integral_constant<bool, b>): picks one of
+/// four instantiations at run time, once per particle and wall set, never per pair.
+template <class F> static void dispatch2(bool a, bool b, F&& f) {
+    using T = std::true_type;
+    using U = std::false_type;
+    if (a && b)
+        f(T{}, T{});
+    else if (a)
+        f(T{}, U{});
+    else if (b)
+        f(U{}, T{});
+    else
+        f(U{}, U{});
+}
+
+template <int D>
+template <bool AV, bool LAM, bool DIFF>
+void WeaklyCompressible<D>::particleRates(const PhaseState<D>& s, std::size_t i,
+                                          const PairConstants<D>& k, FluidSums<D>& sums) const {
+    const auto& f = fluidPair_;
+    PairParticle<D> pi;
+    for (int d = 0; d < D; ++d) pi.x[d] = f.x[d][i], pi.v[d] = f.v[d][i];
+    pi.rho = f.rho[i], pi.drho = f.drho[i], pi.pr = f.pr[i], pi.c = f.c[i];
+    auto run = [&](auto per) {
+        constexpr bool PER = decltype(per)::value;
+        const auto& own = s.lists(s.self, s.self);
+        fluidNeighbours<D, AV, LAM, DIFF, PER>(pi, f, own.begin(i), own.size(i), k, sums);
+        // Wall neighbours: no diffusion; artificial viscosity if it acts on walls; the laminar
+        // term against the no-slip velocity (E8), or none (free slip).
+        for (std::size_t w = 0; w < s.walls.size(); ++w)
+            dispatch2(
+                AV && av_.walls, LAM && s.wallInteraction[w].noSlip, [&](auto avw, auto lamw) {
+                    const auto& list = s.lists(s.self, s.firstWall + w);
+                    fluidNeighbours<D, decltype(avw)::value, decltype(lamw)::value, false, PER>(
+                        pi, wallPair_[w], list.begin(i), list.size(i), k, sums);
+                });
+    };
+    if (k.periodic)
+        run(std::true_type{});
+    else
+        run(std::false_type{});
+}
+
+template <int D> void WeaklyCompressible<D>::wallRates(PhaseState<D>& s, std::size_t w) {
+    auto& set = s.walls[w];
+    const auto& x = set.position();
+    const auto& v = set.vector("velocity");
+    auto& drho = set.scalar("densityRate");
+    auto& vNoSlip = set.vector("noSlipVelocity");
+    const PairConstants<D> k = pairConstants();
+    const NeighbourList& list = s.lists(s.firstWall + w, s.self);
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        std::array<double, D> xi;
+        std::array<float, D> vi;
+        for (int d = 0; d < D; ++d) xi[d] = x[i][d], vi[d] = static_cast<float>(v[i][d]);
+        WallSums<D> sums;
+        const auto* js = list.begin(i);
+        const std::size_t m = list.size(i);
+        if (k.periodic)
+            wallNeighbours<D, true>(xi, vi, fluidPair_, js, m, k, sums);
+        else
+            wallNeighbours<D, false>(xi, vi, fluidPair_, js, m, k, sums);
+        drho[i] = sums.drho;
+        // No-slip wall velocity of Adami, Hu & Adams (2012): the wall value mirrors the
+        // Shepard-averaged fluid velocity about the wall's own, so v = v_wall at the interface.
+        Vec<D> vsum;
+        for (int d = 0; d < D; ++d) vsum[d] = sums.vw[d];
+        vNoSlip[i] = sums.w > 0 ? Vec<D>(2.0 * v[i] - vsum / sums.w) : v[i];
+    }
+}
+
+template <int D> double WeaklyCompressible<D>::stableTimeStep(const PhaseState<D>& s) const {
+    const auto& acc = s.set.vector("acceleration");
+    const auto& c = s.set.scalar("soundSpeed");
+    const double h = scene_.kernel->h(), cfl = scene_.cfl;
+    double amax2 = 0.0, dtcv = std::numeric_limits<double>::infinity();
+    const auto n = static_cast<std::ptrdiff_t>(acc.size());
+#pragma omp parallel for schedule(static) reduction(max : amax2) reduction(min : dtcv)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        amax2 = std::max(amax2, acc[i].squaredNorm());
+        dtcv = std::min(dtcv, h / (c[i] + maxMu_[i]));
+    }
+    // Force and acoustic (CFL) conditions (Monaghan 1992; seed paper Eq. 31), viscous condition.
+    double dt = std::min(std::sqrt(h / std::sqrt(std::max(amax2, 1e-300))), dtcv);
+    if (nu_ > 0) dt = std::min(dt, 0.125 * h * h / nu_ / cfl);
+    return cfl * dt;
+}
+
+template <int D> double WeaklyCompressible<D>::estimatedTimeStep() const {
+    const double h = scene_.kernel->h(), cfl = scene_.cfl, g = scene_.gravity.norm();
+    double dt = h / eos_->c0();
+    if (g > 0) dt = std::min(dt, std::sqrt(h / g));
+    if (nu_ > 0) dt = std::min(dt, 0.125 * h * h / nu_ / cfl);
+    return cfl * dt;
+}
+
+template <int D> void WeaklyCompressible<D>::stateChanged(PhaseState<D>& s) {
+    for (std::size_t w = 0; w < s.walls.size(); ++w)
+        if (s.wallInteraction[w].clampDensity)
+            for (auto& r : s.walls[w].scalar("density")) r = std::max(r, eos_->rho0());
+    evaluateEos(s.set);
+    for (auto& w : s.walls) evaluateEos(w);
+}
+
+/// The EOS over one set, a contiguous chunk per thread (the EOS is per particle, so the result
+/// does not depend on the thread count).
+template <int D> void WeaklyCompressible<D>::evaluateEos(ParticleSet<D>& set) const {
+    const double* rho = set.scalar("density").data();
+    double* p = set.scalar("pressure").data();
+    double* c = set.scalar("soundSpeed").data();
+    const std::size_t n = set.size();
+#pragma omp parallel
+    {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t b = n * t / nt, e = n * (t + 1) / nt;
+        eos_->evaluate(rho + b, p + b, c + b, e - b);
+    }
+}
+
+template <int D> MaterialOutput WeaklyCompressible<D>::output() const {
+    return {{"pressure", "density", "mass"}, {"velocity"}, {}};
+}
+
+template <int D> MaterialOutput WeaklyCompressible<D>::wallOutput() const {
+    return {{"pressure", "density", "mass"}, {"velocity"}, {}};
+}
+
+template <int D>
+std::vector<std::string> WeaklyCompressible<D>::describe(const std::string& name) const {
+    std::vector<std::string> out;
+    out.push_back(fmt::format("  {}: eos {} (rho0 {} kg/m^3, c0 {} m/s), viscosity {}{}", name,
+                              eosName_, eos_->rho0(), eos_->c0(), viscName_,
+                              nu_ > 0 ? fmt::format(" (nu {} m^2/s)", nu_) : ""));
+    std::vector<std::string> terms = {"continuity", "pressure gradient"};
+    if (av_.active())
+        terms.push_back(fmt::format("artificial viscosity {} (alpha {}, beta {}{})", avName_,
+                                    av_.alpha, av_.beta, av_.walls ? ", walls" : ""));
+    if (nu_ > 0) terms.push_back("laminar viscosity (Morris)");
+    if (diffusion_.active())
+        terms.push_back(
+            fmt::format("density diffusion {} (delta {})", diffName_, diffusion_.delta));
+    if (scene_.gravity.norm() > 0) terms.push_back("gravity");
+    out.push_back(fmt::format("  {} active terms: {}", name, fmt::join(terms, ", ")));
+    return out;
+}
+
+template <int D>
+std::string WeaklyCompressible<D>::timeStepLimit(const ParticleSet<D>& phase) const {
+    return fmt::format("{}; {}", largestMagnitude(phase, "acceleration", "phase"),
+                       largestMagnitude(phase, "soundSpeed", "phase"));
+}
+
+template class WeaklyCompressible<2>;
+template class WeaklyCompressible<3>;
+
+TFSPH_REGISTER_DIM(Material, WeaklyCompressible, "weaklyCompressible",
+                   "water: weakly compressible fluid with an equation of state (Eqs. 9, 18)")
+
+} // namespace tfsph

@@ -1,0 +1,68 @@
+#pragma once
+// Water as a weakly compressible fluid (the seed paper's water phase without the soil terms,
+// Eqs. 9 and 18): continuity with delta-SPH diffusion, momentum with pressure, artificial and
+// laminar viscosity and gravity, against dynamic wall particles. The pair loops (PairLoop.h)
+// gather per particle over the scene's neighbour lists, instantiated for the active terms (a
+// scene pays only for what it enables).
+
+#include "models/densityDiffusion/DensityDiffusion.h"
+#include "models/eos/EquationOfState.h"
+#include "models/viscosity/ArtificialViscosity.h"
+#include "solvers/Material.h"
+#include "solvers/PairLoop.h"
+
+#include <memory>
+
+namespace tfsph {
+
+template <int D> class WeaklyCompressible final : public Material<D> {
+public:
+    explicit WeaklyCompressible(const Dictionary& properties);
+
+    void configure(const Dictionary& schemes, const SceneFacts<D>& scene) override;
+    void addFields(ParticleSet<D>& phase) override;
+    void addWallFields(ParticleSet<D>& wall) override;
+    void startBlock(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
+                    std::size_t last) override;
+    void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) override;
+    std::vector<std::string> integratedScalars() const override { return {}; }
+    bool integratesWallDensity() const override { return true; }
+    void stateChanged(PhaseState<D>& s) override;
+    void computeRates(PhaseState<D>& s) override;
+    double stableTimeStep(const PhaseState<D>& s) const override;
+    double estimatedTimeStep() const override;
+    double referenceDensity() const override { return eos_->rho0(); }
+    double soundSpeed() const override { return eos_->c0(); }
+    MaterialOutput output() const override;
+    MaterialOutput wallOutput() const override;
+    std::vector<std::string> describe(const std::string& name) const override;
+    std::string timeStepLimit(const ParticleSet<D>& phase) const override;
+
+private:
+    struct Block {
+        std::size_t first, last;
+        bool hydrostatic;
+    };
+    void copyPairFields(const ParticleSet<D>& set, const char* lamVelocity,
+                        PairFields<D>& out) const;
+    PairConstants<D> pairConstants() const;
+    template <bool AV, bool LAM, bool DIFF> void fluidRates(PhaseState<D>& s);
+    template <bool AV, bool LAM, bool DIFF>
+    void particleRates(const PhaseState<D>& s, std::size_t i, const PairConstants<D>& k,
+                       FluidSums<D>& sums) const;
+    void wallRates(PhaseState<D>& s, std::size_t w);
+    void evaluateEos(ParticleSet<D>& set) const;
+
+    std::string eosName_, avName_, viscName_, diffName_;
+    std::unique_ptr<EquationOfState> eos_;
+    ArtificialViscosityCoefficients av_;
+    DensityDiffusionCoefficients diffusion_;
+    double nu_ = 0.0;
+    SceneFacts<D> scene_{};
+    std::vector<Block> blocks_;
+    std::vector<double> maxMu_; ///< per particle: max |h v.x/(r^2+eta^2)|, for the CFL
+    PairFields<D> fluidPair_;   ///< the pair loops' copies, refreshed at every rate evaluation
+    std::vector<PairFields<D>> wallPair_;
+};
+
+} // namespace tfsph
