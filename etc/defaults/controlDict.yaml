@@ -5,6 +5,7 @@ maxSteps: 0                # stop after this many time steps; 0 = no limit
 progressInterval: 10       # [s] wall time between progress lines when output is not a terminal
 # endTime       [s]  required: simulated time at which the run stops
 # writeInterval [s]  required: simulated time between VTK writes
+vtkFormat: binary          # binary (inline base64, read by every ParaView) | appended (raw, faster, smaller; not read by Debian 12's ParaView 5.11)
 restart: none              # none | latest (the newest file in checkpoint/) | a checkpoint file
 checkpoint:
   interval: 0              # [s] simulated time between checkpoints; 0 = none on sim time

@@ -7,6 +7,7 @@
 
 #include "core/Dictionary.h"
 #include "core/Plugin.h"
+#include "io/VtkFormat.h"
 
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ public:
     /// The case name: the directory's name, used for VTK/<name>.pvd.
     const std::string& name() const { return name_; }
     int dimension() const { return dimension_; }
+    /// controlDict's `vtkFormat`; reading the case also makes it writeVtp's default.
+    VtkFormat vtkFormat() const { return vtkFormat_; }
 
     const Dictionary& controlDict() const { return controlDict_; }
     const Dictionary& sphSchemes() const { return sphSchemes_; }
@@ -41,6 +44,7 @@ private:
     Dictionary controlDict_, sphSchemes_, phaseProperties_, geometry_, boundaryConditions_;
     std::vector<LoadedPlugin> plugins_;
     int dimension_ = 2;
+    VtkFormat vtkFormat_ = VtkFormat::binary;
 };
 
 } // namespace tfsph

@@ -18,8 +18,8 @@ std::string contentHash(const std::string& path, const std::vector<std::string>&
 
 const std::vector<std::string>& restartableControlKeys() {
     static const std::vector<std::string> keys = {"endTime",          "writeInterval", "maxSteps",
-                                                  "progressInterval", "checkpoint",    "restart",
-                                                  "diagnosis"};
+                                                  "progressInterval", "vtkFormat",     "checkpoint",
+                                                  "restart",          "diagnosis"};
     return keys;
 }
 

@@ -14,15 +14,19 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 namespace tfsph {
 
 namespace fs = std::filesystem;
 
 namespace {
+std::atomic<VtkFormat> defaultFormat{VtkFormat::binary};
+
 std::string temporaryName(const std::string& path) {
     fs::path p(path);
     return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(getpid())))
@@ -51,6 +55,29 @@ void addTensor(vtkPolyData& poly, const ParticleSet<D>& set, const TensorOutput&
 }
 } // namespace
 
+std::string vtkFormatName(VtkFormat format) {
+    return format == VtkFormat::appended ? "appended" : "binary";
+}
+
+VtkFormat vtkFormatFromName(const std::string& name) {
+    if (name == "binary") return VtkFormat::binary;
+    if (name == "appended") return VtkFormat::appended;
+    throw std::invalid_argument(fmt::format("unknown VTK format '{}' (valid names: {})", name,
+                                            fmt::join(vtkFormatNames(), ", ")));
+}
+
+std::vector<std::string> vtkFormatNames() {
+    return {"binary", "appended"};
+}
+
+VtkFormat defaultVtkFormat() {
+    return defaultFormat.load();
+}
+
+void setDefaultVtkFormat(VtkFormat format) {
+    defaultFormat.store(format);
+}
+
 void writeFileAtomically(const std::string& path, const std::string& text) {
     std::string tmp = temporaryName(path);
     {
@@ -65,7 +92,7 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 template <int D>
 void writeVtp(const std::string& path, const ParticleSet<D>& set,
               const std::vector<std::string>& scalars, const std::vector<std::string>& vectors,
-              const std::vector<TensorOutput>& tensors) {
+              const std::vector<TensorOutput>& tensors, VtkFormat format) {
     const auto n = static_cast<vtkIdType>(set.size());
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -114,8 +141,14 @@ void writeVtp(const std::string& path, const ParticleSet<D>& set,
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName(tmp.c_str());
     writer->SetInputData(poly);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
+    if (format == VtkFormat::appended) {
+        // Raw bytes after the XML: smallest and fastest, but Debian 12's ParaView 5.11 cannot
+        // parse it (nor its base64 variant); only on request.
+        writer->SetDataModeToAppended();
+        writer->EncodeAppendedDataOff();
+    } else {
+        writer->SetDataModeToBinary(); // inline base64 in each DataArray: every reader takes it
+    }
     writer->SetCompressorTypeToZLib();
     if (writer->Write() != 1) runError("VTK could not write {}", tmp);
     commit(tmp, path);
@@ -123,10 +156,10 @@ void writeVtp(const std::string& path, const ParticleSet<D>& set,
 
 template void writeVtp<2>(const std::string&, const ParticleSet<2>&,
                           const std::vector<std::string>&, const std::vector<std::string>&,
-                          const std::vector<TensorOutput>&);
+                          const std::vector<TensorOutput>&, VtkFormat);
 template void writeVtp<3>(const std::string&, const ParticleSet<3>&,
                           const std::vector<std::string>&, const std::vector<std::string>&,
-                          const std::vector<TensorOutput>&);
+                          const std::vector<TensorOutput>&, VtkFormat);
 
 PvdCollection::PvdCollection(std::string dir, std::string caseName)
     : dir_(std::move(dir)), caseName_(std::move(caseName)) {}

@@ -1,9 +1,14 @@
 #pragma once
-// VTK XML output: one binary, zlib-compressed .vtp per particle set and write time, listed in
+// VTK XML output: one zlib-compressed .vtp per particle set and write time, listed in
 // VTK/<case>.pvd with one `part` per set so ParaView opens one time series whose blocks are
 // named as the case names them. Every file is written to a temporary name and renamed.
+// The data mode is controlDict's `vtkFormat`: `binary` (default) writes each array inline,
+// base64-encoded, which every ParaView reads; `appended` writes raw bytes after the XML, a
+// little smaller and faster, which Debian 12's ParaView 5.11 (its VTK 9.2 with the system
+// expat 2.5.0) refuses ("not well-formed (invalid token)"): docs/caseReference.md.
 
 #include "core/ParticleSet.h"
+#include "io/VtkFormat.h"
 
 #include <array>
 #include <string>
@@ -25,7 +30,7 @@ struct TensorOutput {
 template <int D>
 void writeVtp(const std::string& path, const ParticleSet<D>& set,
               const std::vector<std::string>& scalars, const std::vector<std::string>& vectors,
-              const std::vector<TensorOutput>& tensors = {});
+              const std::vector<TensorOutput>& tensors = {}, VtkFormat format = defaultVtkFormat());
 
 /// Writes `text` to `path` atomically (temporary file in the same directory, then rename).
 void writeFileAtomically(const std::string& path, const std::string& text);

@@ -12,6 +12,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -71,6 +72,35 @@ TEST(Output, PvdBlocksAndArraysReadBackWithVtk) {
     const std::string out = readAll(dir + "/stdout.txt");
     EXPECT_NE(out.find("ETA"), std::string::npos) << "plain progress lines off a terminal";
     EXPECT_EQ(out.find('\r'), std::string::npos) << "no carriage returns off a terminal";
+}
+
+// vtkFormat: binary (the default) stores every array inline as base64, which Debian 12's
+// ParaView reads (tests/paraview checks it with the real client); appended stores raw bytes
+// after the XML. VTK's own reader reads both to the same values.
+TEST(Output, VtkFormatBinaryIsInlineAndAppendedIsRaw) {
+    std::map<std::string, VtpData> read;
+    for (const std::string format : {"binary", "appended"}) {
+        auto dir = test::copyTutorial("damBreak2D", "format_" + format);
+        test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");
+        test::setKey(dir, "system/controlDict", "endTime", "0.001");
+        test::setKey(dir, "system/controlDict", "writeInterval", "0.001");
+        if (format == "appended") test::setKey(dir, "system/controlDict", "vtkFormat", format);
+        std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir + " > " +
+                          dir + "/stdout.txt 2>&1";
+        ASSERT_EQ(std::system(cmd.c_str()), 0) << readAll(dir + "/stdout.txt");
+        const std::string file = dir + "/VTK/water/water_000001.vtp";
+        const std::string text = readAll(file);
+        if (format == "binary") {
+            EXPECT_EQ(text.find("<AppendedData"), std::string::npos);
+            EXPECT_NE(text.find("format=\"binary\""), std::string::npos);
+        } else {
+            EXPECT_NE(text.find("<AppendedData encoding=\"raw\""), std::string::npos);
+        }
+        EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+        read[format] = readVtp(file);
+    }
+    EXPECT_EQ(read["binary"].points, read["appended"].points);
+    EXPECT_EQ(read["binary"].arrays, read["appended"].arrays);
 }
 
 TEST(Output, ProgressLineIsRewrittenInPlaceOnATerminal) {
