@@ -52,7 +52,25 @@ if(TFSPH_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# share/tfsph: the defaults and the environment (etc/tfsphSetup.sh, sourced by users; it finds
+# the installed layout by tfsphInstallDirs.sh), the tutorials' Python helpers, the reference
+# data they compare with, and the tutorials themselves (to copy from).
 install(DIRECTORY etc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfsph/etc)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tfsphInstallDirs.sh
+  "# Written by CMake: the installed layout, relative to the prefix (read by tfsphSetup.sh).\n"
+  "TFSPH_INSTALL_BINDIR=${CMAKE_INSTALL_BINDIR}\n"
+  "TFSPH_INSTALL_DATADIR=${CMAKE_INSTALL_DATADIR}\n")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tfsphInstallDirs.sh
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/tfsph/etc)
+install(DIRECTORY tutorials/common/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfsph/python
+  FILES_MATCHING PATTERN "*.py" PATTERN __pycache__ EXCLUDE)
+install(DIRECTORY tests/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfsph/data)
+# Run output of an in-tree run (VTK/, logs, pluginEOS's build/, lib/, install/) is left out.
+install(DIRECTORY tutorials/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfsph/tutorials
+  USE_SOURCE_PERMISSIONS
+  PATTERN common EXCLUDE PATTERN VTK EXCLUDE PATTERN postProcessing EXCLUDE
+  PATTERN checkpoint EXCLUDE PATTERN tallCut EXCLUDE PATTERN "log.*" EXCLUDE
+  PATTERN install EXCLUDE PATTERN build EXCLUDE PATTERN lib EXCLUDE PATTERN __pycache__ EXCLUDE)
 
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/tfsphConfig.cmake.in

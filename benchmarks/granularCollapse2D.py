@@ -13,7 +13,7 @@ system/controlDict endTime/writeInterval, and runs:
   accuracy  runs to the deposit (endTime 0.6 s: the toe moves < 1 mm after it) at dx = 0.01,
             0.005, 0.0025 m, 2 threads passive; the final toe (largest x of the soil + dx/2, from
             tfsphToCsv) and the runout error |toe - 0.35 m| / 0.35 m, 0.35 m being the centre of
-            the acceptance band [0.30, 0.40] m of /work/shared/validation/granularCollapse_Bui2008.md
+            the acceptance band [0.30, 0.40] m of tests/data/granularCollapse_Bui2008.md
             (not a measured value: the experiment's band comes from runout laws with lambda 1.2-1.8).
 
 Outputs (default): benchmarks/results/granularCollapse2D_{speed,speed_runs,accuracy,toes}.csv,

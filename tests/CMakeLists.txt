@@ -33,3 +33,21 @@ add_test(NAME pluginFromInstalledPackage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/pluginInstall.sh
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/tutorials/pluginEOS ${TFSPH_TEST_SCRATCH}/plugin)
 set_tests_properties(pluginFromInstalledPackage PROPERTIES LABELS regression TIMEOUT 600)
+
+# Every tutorial copied out of the tree runs its own Allrun with only the installed package on
+# the paths (tutorialCopy.install installs the build tree once for all of them).
+add_test(NAME tutorialCopy.install
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialCopy.sh install
+          ${PROJECT_BINARY_DIR} ${TFSPH_TEST_SCRATCH}/tutorialCopy/prefix)
+set_tests_properties(tutorialCopy.install PROPERTIES LABELS regression
+  FIXTURES_SETUP tutorialCopyPrefix)
+foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCollapse2D
+        cohesiveCut2D pluginEOS)
+  add_test(NAME tutorialCopy.${tutorial}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialCopy.sh run
+            ${TFSPH_TEST_SCRATCH}/tutorialCopy/prefix ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
+            ${TFSPH_TEST_SCRATCH}/tutorialCopy/${tutorial})
+  set_tests_properties(tutorialCopy.${tutorial} PROPERTIES LABELS regression TIMEOUT 600
+    FIXTURES_REQUIRED tutorialCopyPrefix)
+endforeach()
+

@@ -20,7 +20,7 @@ struct FrontScore {
     int points = 0;          ///< experimental points compared
 };
 
-/// Reads the T,Z table of shared/validation/damBreak_MartinMoyce1952_n2.csv ('#' comments).
+/// Reads the T,Z table of tests/data/damBreak_MartinMoyce1952_n2.csv ('#' comments).
 std::vector<FrontPoint> readMartinMoyce(const std::string& path);
 
 /// Converts (t [s], x_front [m]) to (T, Z) for a column of width a [m] and height n2 a.

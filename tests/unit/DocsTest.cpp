@@ -2,7 +2,8 @@
 // category, model and parameter), every key the defaults files name as required in a comment,
 // and every registered model appear in docs/caseReference.md, in the section of their
 // dictionary or model category, as `key` in backticks (or a dotted path ending in it). Adding a
-// key or a model without documenting it fails here.
+// key or a model without documenting it fails here. And the project stands alone: no tracked
+// file points outside it (a sibling checkout's shared/ or an absolute machine path).
 
 #include "core/Registry.h"
 
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -291,6 +293,53 @@ TEST(Docs, ModelsYamlListsExactlyTheBuiltInModels) {
                     << "built-in " << category << " model '" << e.name
                     << "' has no entry (its default parameters) in etc/defaults/models.yaml";
             }
+}
+
+/// The files of the project: `git ls-files` where the source is a git checkout, else every
+/// file of the source tree outside build directories and case output.
+std::vector<fs::path> projectFiles() {
+    std::vector<fs::path> out;
+    const std::string cmd = "git -C '" + kSource.string() + "' ls-files 2> /dev/null";
+    if (FILE* p = popen(cmd.c_str(), "r")) {
+        char buf[4096];
+        while (fgets(buf, sizeof buf, p)) {
+            std::string l(buf);
+            while (!l.empty() && (l.back() == '\n' || l.back() == '\r')) l.pop_back();
+            if (!l.empty()) out.push_back(kSource / l);
+        }
+        if (pclose(p) == 0 && !out.empty()) return out;
+        out.clear();
+    }
+    for (auto it = fs::recursive_directory_iterator(kSource);
+         it != fs::recursive_directory_iterator(); ++it) {
+        const std::string name = it->path().filename().string();
+        if (it->is_directory() && (startsWith(name, "build") || startsWith(name, ".") ||
+                                   name == "VTK" || name == "postProcessing")) {
+            it.disable_recursion_pending();
+            continue;
+        }
+        if (it->is_regular_file()) out.push_back(it->path());
+    }
+    return out;
+}
+
+TEST(Docs, NoFilePointsOutsideTheProject) {
+    // Spelled in pieces so that this file does not match itself.
+    const std::vector<std::string> patterns = {std::string("../") + "shared",
+                                               std::string("/wo") + "rk/",
+                                               std::string("shared/") + "validation"};
+    const auto files = projectFiles();
+    ASSERT_GT(files.size(), 50u) << "the project's files were not found under " << kSource;
+    for (const auto& f : files) {
+        if (!fs::is_regular_file(f) || fs::file_size(f) > 4'000'000) continue;
+        const auto ls = lines(readText(f));
+        for (std::size_t n = 0; n < ls.size(); ++n)
+            for (const auto& p : patterns)
+                EXPECT_EQ(ls[n].find(p), std::string::npos)
+                    << fs::relative(f, kSource).string() << ":" << n + 1 << " points outside the "
+                    << "project ('" << p << "'): copy what it needs into the project (reference "
+                    << "data: tests/data, with its source)";
+    }
 }
 
 } // namespace

@@ -1,4 +1,4 @@
-// Dry granular column collapse, Bui et al. (2008) aluminium bars (shared/validation/
+// Dry granular column collapse, Bui et al. (2008) aluminium bars (tests/data/
 // granularCollapse_Bui2008.md): L0 = 0.2 m, H0 = 0.1 m, the tutorial's material and schemes at
 // dx = 0.005 m, run to t = 1 s.
 // Acceptance from the validation file: final toe L_inf in [0.30, 0.40] m; height at the left wall

@@ -1,4 +1,4 @@
-// Hydrostatic tank (reference: p = rho g (H - y), shared/validation/hydrostatic.md).
+// Hydrostatic tank (reference: p = rho g (H - y), tests/data/hydrostatic.md).
 // Metric: after 1e4 steps, pressure of the fluid farther than one kernel support (2h) from the
 // walls and one h below the surface, against rho g (H - y): at the last step L2 <= 1 % and
 // max <= 3 % of rho g H; layer means averaged over the last 20 % of the steps (the remaining

@@ -1,5 +1,5 @@
 // Poiseuille start-up flow against the series solution of Morris, Fox & Zhu (1997)
-// (shared/validation/poiseuille_Morris1997.md). Metric: L2 norm over the channel of the
+// (tests/data/poiseuille_Morris1997.md). Metric: L2 norm over the channel of the
 // velocity profile error, relative to v0 = F L^2 / (8 nu). Tolerance: <= 2 % at each tabulated
 // time of the transient, <= 1 % at steady state (t = 1 s), with 20 particles across L; the
 // error falls from 20 to 40 particles across.

@@ -71,9 +71,10 @@ def read_log(path):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--data", default=os.path.join(here, "../../tests/data/damBreak_MartinMoyce1952_n2.csv"))
+    data = os.path.join(os.environ.get("TFSPH_DATA", ""), "damBreak_MartinMoyce1952_n2.csv")
+    ap.add_argument("--data", default=data,
+                    help="the Martin & Moyce T,Z table (default: $TFSPH_DATA/damBreak_MartinMoyce1952_n2.csv)")
     ap.add_argument("--case", default=os.getcwd(), help="case directory (default: the current one)")
     args = ap.parse_args()
     case = os.path.basename(os.path.abspath(args.case))

@@ -8,10 +8,11 @@ import xml.etree.ElementTree as ET
 
 
 def app(name, case):
-    """Path of a tfsph application: on PATH, else in the build tree beside the tutorials."""
-    exe = shutil.which(name) or os.path.join(case, "../../build/applications", name)
-    if not os.path.exists(exe):
-        sys.exit(f"{name} not found on PATH or in ../../build/applications")
+    """Path of a tfsph application on PATH ($TFSPH_BIN once etc/tfsphSetup.sh is sourced)."""
+    exe = shutil.which(name)
+    if not exe:
+        sys.exit(f"{name} not found on PATH: source etc/tfsphSetup.sh of the tfsph source tree, "
+                 "or <prefix>/share/tfsph/etc/tfsphSetup.sh of an installed tfsph")
     return exe
 
 

@@ -8,7 +8,7 @@ width 2 dx. Writes postProcessing/collapse.csv (t, toe, heightAtWall, vmax, mass
 postProcessing/profile.csv (final surface), postProcessing/soil_last.csv (the soil at the last write
 time) and postProcessing/collapse.png.
 
-Acceptance (/work/shared/validation/granularCollapse_Bui2008.md, Bui et al. 2008): final toe in
+Acceptance (tests/data/granularCollapse_Bui2008.md, Bui et al. 2008): final toe in
 [0.30, 0.40] m; height at the wall within 5 % of H0; at rest (max |v| < 1e-3 m/s) by t = 1 s; free
 surface monotone (no bin higher than the one to its left by more than dx); mass conserved (relative
 change < 1e-12, particle count unchanged). Exit status 1 if any check fails.
@@ -19,8 +19,11 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
-from tfsphCase import app, case_from_args, number, vector, write_times  # noqa: E402
+try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
+    from tfsphCase import app, case_from_args, number, vector, write_times
+except ModuleNotFoundError:
+    sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
+             "etc/tfsphSetup.sh of the tfsph source tree, or <prefix>/share/tfsph/etc/tfsphSetup.sh")
 
 import matplotlib
 

@@ -5,7 +5,7 @@ Exports the water at the last write time with tfsphToCsv (postProcessing/water_l
 the particle pressure with rho0 |g| (H - y) and writes postProcessing/pressureProfile.csv (per
 particle), postProcessing/pressureLayers.csv (layer means) and postProcessing/pressure.png.
 
-Metric (/work/shared/validation/hydrostatic.md): error e = (p - rho g (H - y)) / (rho g H) over the
+Metric (tests/data/hydrostatic.md): error e = (p - rho g (H - y)) / (rho g H) over the
 particles farther than 2h from the walls (side walls and floor) and more than h below the free
 surface, h = hdx * dx from the dictionaries. Tolerance: L2 = sqrt(mean e^2) <= 1 %, max |e| <= 3 %.
 Exit status 1 if either fails.
@@ -16,8 +16,11 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
-from tfsphCase import app, case_from_args, number, vector, write_times  # noqa: E402
+try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
+    from tfsphCase import app, case_from_args, number, vector, write_times
+except ModuleNotFoundError:
+    sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
+             "etc/tfsphSetup.sh of the tfsph source tree, or <prefix>/share/tfsph/etc/tfsphSetup.sh")
 
 import matplotlib
 

@@ -11,7 +11,7 @@ write time with tfsphToCsv (postProcessing/water_<t>.csv), averages v_x over the
 (200 terms, evaluated at the write time itself). Writes postProcessing/velocityProfiles.csv,
 postProcessing/velocityErrors.csv and postProcessing/velocityProfiles.png.
 
-Metric (/work/shared/validation/poiseuille_Morris1997.md, same as tests/validation/PoiseuilleTest.cpp):
+Metric (tests/data/poiseuille_Morris1997.md, same as tests/validation/PoiseuilleTest.cpp):
 L2 over the layers of (v_layer - v_exact), relative to v0 = F L^2 / (8 nu). Tolerance: <= 2 % at every
 time, <= 1 % at steady state (t = 1 s). Exit status 1 if any fails.
 """
@@ -21,8 +21,11 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
-from tfsphCase import app, case_from_args, write_times  # noqa: E402
+try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
+    from tfsphCase import app, case_from_args, write_times
+except ModuleNotFoundError:
+    sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
+             "etc/tfsphSetup.sh of the tfsph source tree, or <prefix>/share/tfsph/etc/tfsphSetup.sh")
 
 import matplotlib
 
