@@ -51,3 +51,20 @@ foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCo
     FIXTURES_REQUIRED tutorialCopyPrefix)
 endforeach()
 
+# The output opened by Debian 12's ParaView client (label paraview; ./Alltest --paraview, which
+# sets TFSPH_PARAVIEW=1: without it these tests report themselves skipped). The first run makes
+# the cached Debian root with ParaView (debootstrap, several minutes; tests/paraview).
+set(TFSPH_PARAVIEW_TUTORIALS damBreak2D damBreak3D hydrostaticTank2D poiseuille2D
+    granularCollapse2D cohesiveCut2D)
+add_test(NAME paraview.binary
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewTest.sh $<TARGET_FILE:tfsphSolver>
+          ${PROJECT_SOURCE_DIR} ${TFSPH_TEST_SCRATCH}/paraview/binary binary readable
+          ${TFSPH_PARAVIEW_TUTORIALS})
+# The appended form (vtkFormat: appended) that Debian's ParaView cannot read: the reason for the
+# default; this test fails when that stops being true.
+add_test(NAME paraview.appended
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewTest.sh $<TARGET_FILE:tfsphSolver>
+          ${PROJECT_SOURCE_DIR} ${TFSPH_TEST_SCRATCH}/paraview/appended appended unreadable
+          damBreak2D)
+set_tests_properties(paraview.binary paraview.appended PROPERTIES LABELS paraview
+  SKIP_RETURN_CODE 77 RESOURCE_LOCK paraviewRoot TIMEOUT 1800)
