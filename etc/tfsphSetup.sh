@@ -56,6 +56,8 @@ TFSPH_PACKAGES="g++ cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev l
 libfmt-dev libgtest-dev libcli11-dev python3 python3-matplotlib python3-numpy"
 # ./Alltest --fuzz: clang and its runtime libraries (libFuzzer, ASan, UBSan).
 TFSPH_FUZZ_PACKAGES="clang libclang-rt-14-dev"
+# ./Alltest --paraview: debootstrap, which makes the Debian root holding ParaView (tests/paraview).
+TFSPH_PARAVIEW_PACKAGES="debootstrap"
 
 # tfsph_install_packages [extra packages]
 tfsph_install_packages() {
