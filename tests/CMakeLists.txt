@@ -55,7 +55,7 @@ endforeach()
 # sets TFSPH_PARAVIEW=1: without it these tests report themselves skipped). The first run makes
 # the cached Debian root with ParaView (debootstrap, several minutes; tests/paraview).
 set(TFSPH_PARAVIEW_TUTORIALS damBreak2D damBreak3D hydrostaticTank2D poiseuille2D
-    granularCollapse2D cohesiveCut2D)
+    granularCollapse2D cohesiveCut2D pluginEOS)
 add_test(NAME paraview.binary
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewTest.sh $<TARGET_FILE:tfsphSolver>
           ${PROJECT_SOURCE_DIR} ${TFSPH_TEST_SCRATCH}/paraview/binary binary readable

@@ -1,7 +1,7 @@
 """Opens tfsph's output with Debian's ParaView client (run by pvbatch inside the root that
 paraviewRoot.sh makes) and checks what a user sees: every time step of each case's
 VTK/<case>.pvd read, points > 0 in every block, every point array the .vtp files declare
-present under its name, and one rendered frame (a PNG that is not a single colour).
+present under its name, every block named as the .pvd names it, and one rendered frame (a PNG that is not a single colour).
 
     pvbatch checkOutput.py RESULT CASE_DIR...
 
@@ -41,18 +41,32 @@ def declared_arrays(vtp):
     return set(re.findall(rb'<DataArray[^>]*Name="([^"]+)"', m.group(1))) if m else set()
 
 
-def leaves(data):
-    """(name, dataset) of every leaf of a composite data set (or the data set itself)."""
-    if isinstance(data, vtkDataSet):
-        return [("", data)]
+def datasets(obj):
+    """Every vtkDataSet under a data object (itself, or the leaves of a composite one)."""
+    if obj is None:
+        return []
+    if isinstance(obj, vtkDataSet):
+        return [obj]
     out = []
-    it = data.NewIterator()
+    it = obj.NewIterator()
     it.InitTraversal()
     while not it.IsDoneWithTraversal():
-        meta = it.GetCurrentMetaData()
-        name = meta.Get(vtkCompositeDataSet.NAME()) if meta and meta.Has(vtkCompositeDataSet.NAME()) else ""
-        out.append((name, it.GetCurrentDataObject()))
+        if isinstance(it.GetCurrentDataObject(), vtkDataSet):
+            out.append(it.GetCurrentDataObject())
         it.GoToNextItem()
+    return out
+
+
+def leaves(data):
+    """(name, data sets) of every top-level block as ParaView shows it (the PVD reader makes one
+    named block per `part`, holding the pieces)."""
+    if isinstance(data, vtkDataSet):
+        return [("", [data])]
+    out = []
+    for i in range(data.GetNumberOfBlocks()):
+        meta = data.GetMetaData(i) if data.HasMetaData(i) else None
+        name = meta.Get(vtkCompositeDataSet.NAME()) if meta and meta.Has(vtkCompositeDataSet.NAME()) else ""
+        out.append((name, datasets(data.GetBlock(i))))
     return out
 
 
@@ -74,15 +88,15 @@ def check_case(case):
         for k, e in enumerate(at_t):
             if k >= len(blocks):
                 break
-            bname, ds = blocks[k]
-            n = ds.GetNumberOfPoints() if ds is not None else 0
-            report(n > 0 and bname in ("", e["name"]),
+            bname, sets = blocks[k]
+            n = sum(ds.GetNumberOfPoints() for ds in sets)
+            report(n > 0 and bname == e["name"],
                    f"{name} t = {t:g} block {k} '{bname}' (.pvd: '{e['name']}', {e['file']}): {n} points")
             want = {a.decode() for a in declared_arrays(os.path.join(case, "VTK", e["file"]))}
             have = set()
-            if ds is not None:
+            for ds in sets:
                 pd = ds.GetPointData()
-                have = {pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())}
+                have |= {pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())}
             report(bool(want) and want <= have,
                    f"{name} t = {t:g} block '{e['name']}': arrays {sorted(have)} (declared {sorted(want)})")
     # One rendered frame at the last time, coloured by pressure.

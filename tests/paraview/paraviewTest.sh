@@ -29,7 +29,18 @@ for t in "$@"; do
     cp -r "$source/tutorials/$t/system" "$source/tutorials/$t/constant" "$c/"
     sed -i '/^vtkFormat:/d' "$c/system/controlDict"
     echo "vtkFormat: $format" >> "$c/system/controlDict"
-    "$solver" -case "$c" -maxSteps "${TFSPH_PARAVIEW_STEPS:-10}" > "$c/solver.log" 2>&1 \
+    run=$solver
+    if [ -f "$source/tutorials/$t/src/CMakeLists.txt" ]; then
+        # a plugin tutorial (pluginEOS): its library, built against the build tree installed
+        build=$(cd "$(dirname "$solver")/.." && pwd)
+        [ -d "$work/prefix" ] || cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+        cmake -S "$source/tutorials/$t/src" -B "$work/plugin.$t" -G Ninja \
+            -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release > "$work/plugin.$t.log"
+        cmake --build "$work/plugin.$t" >> "$work/plugin.$t.log"
+        mkdir -p "$c/lib" && cp "$work/plugin.$t"/*.so "$c/lib/"
+        run=$work/prefix/bin/tfsphSolver
+    fi
+    "$run" -case "$c" -maxSteps "${TFSPH_PARAVIEW_STEPS:-10}" > "$c/solver.log" 2>&1 \
         || { tail -20 "$c/solver.log" >&2; echo "$t: tfsphSolver failed" >&2; exit 1; }
     cases+=("/mnt/$mntname/cases/$t")
 done
