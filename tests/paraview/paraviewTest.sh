@@ -85,7 +85,7 @@ case $expect in
             echo "Debian's ParaView now reads vtkFormat: $format: update docs/caseReference.md" >&2
             exit 1
         fi
-        grep -q "points\|Error parsing XML" "$work/pvbatch.log" "$work/result.txt"
+        grep -q "Error parsing XML" "$work/pvbatch.log" # the reported symptom
         echo "as expected, Debian's ParaView cannot read vtkFormat: $format"
         ;;
     *) echo "EXPECT must be readable or unreadable" >&2; exit 2 ;;
