@@ -33,3 +33,38 @@ add_test(NAME pluginFromInstalledPackage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/pluginInstall.sh
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/tutorials/pluginEOS ${TFSPH_TEST_SCRATCH}/plugin)
 set_tests_properties(pluginFromInstalledPackage PROPERTIES LABELS regression TIMEOUT 600)
+
+# Every tutorial copied out of the tree runs its own Allrun with only the installed package on
+# the paths (tutorialCopy.install installs the build tree once for all of them).
+add_test(NAME tutorialCopy.install
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialCopy.sh install
+          ${PROJECT_BINARY_DIR} ${TFSPH_TEST_SCRATCH}/tutorialCopy/prefix)
+set_tests_properties(tutorialCopy.install PROPERTIES LABELS regression
+  FIXTURES_SETUP tutorialCopyPrefix)
+foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCollapse2D
+        cohesiveCut2D pluginEOS)
+  add_test(NAME tutorialCopy.${tutorial}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialCopy.sh run
+            ${TFSPH_TEST_SCRATCH}/tutorialCopy/prefix ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
+            ${TFSPH_TEST_SCRATCH}/tutorialCopy/${tutorial})
+  set_tests_properties(tutorialCopy.${tutorial} PROPERTIES LABELS regression TIMEOUT 600
+    FIXTURES_REQUIRED tutorialCopyPrefix)
+endforeach()
+
+# The output opened by Debian 12's ParaView client (label paraview; ./Alltest --paraview, which
+# sets TFSPH_PARAVIEW=1: without it these tests report themselves skipped). The first run makes
+# the cached Debian root with ParaView (debootstrap, several minutes; tests/paraview).
+set(TFSPH_PARAVIEW_TUTORIALS damBreak2D damBreak3D hydrostaticTank2D poiseuille2D
+    granularCollapse2D cohesiveCut2D pluginEOS)
+add_test(NAME paraview.binary
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewTest.sh $<TARGET_FILE:tfsphSolver>
+          ${PROJECT_SOURCE_DIR} ${TFSPH_TEST_SCRATCH}/paraview/binary binary readable
+          ${TFSPH_PARAVIEW_TUTORIALS})
+# The appended form (vtkFormat: appended) that Debian's ParaView cannot read: the reason for the
+# default; this test fails when that stops being true.
+add_test(NAME paraview.appended
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewTest.sh $<TARGET_FILE:tfsphSolver>
+          ${PROJECT_SOURCE_DIR} ${TFSPH_TEST_SCRATCH}/paraview/appended appended unreadable
+          damBreak2D)
+set_tests_properties(paraview.binary paraview.appended PROPERTIES LABELS paraview
+  SKIP_RETURN_CODE 77 RESOURCE_LOCK paraviewRoot TIMEOUT 1800)

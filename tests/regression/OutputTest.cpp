@@ -12,6 +12,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -94,6 +95,35 @@ TEST(Output, ThePhaseNameOfTheCaseNamesItsOutputBlock) {
     const std::string log = readAll(dir + "/log.tfsphSolver");
     EXPECT_NE(log.find("phases: seawater (weaklyCompressible)"), std::string::npos) << log;
     EXPECT_NE(log.find("alpha 0.2"), std::string::npos) << "the phase's own schemes are read";
+}
+
+// vtkFormat: binary (the default) stores every array inline as base64, which Debian 12's
+// ParaView reads (tests/paraview checks it with the real client); appended stores raw bytes
+// after the XML. VTK's own reader reads both to the same values.
+TEST(Output, VtkFormatBinaryIsInlineAndAppendedIsRaw) {
+    std::map<std::string, VtpData> read;
+    for (const std::string format : {"binary", "appended"}) {
+        auto dir = test::copyTutorial("damBreak2D", "format_" + format);
+        test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");
+        test::setKey(dir, "system/controlDict", "endTime", "0.001");
+        test::setKey(dir, "system/controlDict", "writeInterval", "0.001");
+        if (format == "appended") test::setKey(dir, "system/controlDict", "vtkFormat", format);
+        std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphSolver -case " + dir + " > " +
+                          dir + "/stdout.txt 2>&1";
+        ASSERT_EQ(std::system(cmd.c_str()), 0) << readAll(dir + "/stdout.txt");
+        const std::string file = dir + "/VTK/water/water_000001.vtp";
+        const std::string text = readAll(file);
+        if (format == "binary") {
+            EXPECT_EQ(text.find("<AppendedData"), std::string::npos);
+            EXPECT_NE(text.find("format=\"binary\""), std::string::npos);
+        } else {
+            EXPECT_NE(text.find("<AppendedData encoding=\"raw\""), std::string::npos);
+        }
+        EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+        read[format] = readVtp(file);
+    }
+    EXPECT_EQ(read["binary"].points, read["appended"].points);
+    EXPECT_EQ(read["binary"].arrays, read["appended"].arrays);
 }
 
 TEST(Output, ProgressLineIsRewrittenInPlaceOnATerminal) {
