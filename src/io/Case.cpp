@@ -44,7 +44,6 @@ Case::Case(const std::string& dir)
              p.info.author, p.info.description);
     vtkFormat_ = vtkFormatFromName(
         controlDict_.get<std::string>("vtkFormat", allowed::oneOf(vtkFormatNames())));
-    setDefaultVtkFormat(vtkFormat_);
     dimension_ =
         geometry_.get<int>("dimension", {[](const int& d) { return d == 2 || d == 3; }, "2 or 3"});
 }

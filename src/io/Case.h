@@ -23,7 +23,7 @@ public:
     /// The case name: the directory's name, used for VTK/<name>.pvd.
     const std::string& name() const { return name_; }
     int dimension() const { return dimension_; }
-    /// controlDict's `vtkFormat`; reading the case also makes it writeVtp's default.
+    /// controlDict's `vtkFormat`: how the solver writes the arrays of its .vtp files.
     VtkFormat vtkFormat() const { return vtkFormat_; }
 
     const Dictionary& controlDict() const { return controlDict_; }

@@ -17,9 +17,4 @@ VtkFormat vtkFormatFromName(const std::string& name);
 /// The names controlDict's `vtkFormat` accepts.
 std::vector<std::string> vtkFormatNames();
 
-/// The format writeVtp uses when none is given: set from the case's controlDict when a Case
-/// is read (binary until then). One case runs per process.
-VtkFormat defaultVtkFormat();
-void setDefaultVtkFormat(VtkFormat format);
-
 } // namespace tfsph

@@ -14,7 +14,6 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,8 +24,6 @@ namespace tfsph {
 namespace fs = std::filesystem;
 
 namespace {
-std::atomic<VtkFormat> defaultFormat{VtkFormat::binary};
-
 std::string temporaryName(const std::string& path) {
     fs::path p(path);
     return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(getpid())))
@@ -68,14 +65,6 @@ VtkFormat vtkFormatFromName(const std::string& name) {
 
 std::vector<std::string> vtkFormatNames() {
     return {"binary", "appended"};
-}
-
-VtkFormat defaultVtkFormat() {
-    return defaultFormat.load();
-}
-
-void setDefaultVtkFormat(VtkFormat format) {
-    defaultFormat.store(format);
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {

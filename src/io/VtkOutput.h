@@ -30,7 +30,7 @@ struct TensorOutput {
 template <int D>
 void writeVtp(const std::string& path, const ParticleSet<D>& set,
               const std::vector<std::string>& scalars, const std::vector<std::string>& vectors,
-              const std::vector<TensorOutput>& tensors = {}, VtkFormat format = defaultVtkFormat());
+              const std::vector<TensorOutput>& tensors, VtkFormat format);
 
 /// Writes `text` to `path` atomically (temporary file in the same directory, then rename).
 void writeFileAtomically(const std::string& path, const std::string& text);

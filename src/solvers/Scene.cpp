@@ -12,7 +12,8 @@
 
 namespace tfsph {
 
-template <int D> Scene<D>::Scene(const Case& c) : checks_(c.controlDict()) {
+template <int D>
+Scene<D>::Scene(const Case& c) : checks_(c.controlDict()), vtkFormat_(c.vtkFormat()) {
     gravity_ = c.phaseProperties().getVec<D>("gravity");
     schemes_ = readCommonSchemes<D>(c.sphSchemes());
     dx_ = c.geometry().get<double>("particleSpacing", allowed::positive());
@@ -236,7 +237,7 @@ template <int D> void Scene<D>::write(PvdCollection& pvd, double time, int index
         fs::create_directories(fs::path(pvd.dir()) / set.name());
         std::string rel = fmt::format("{}/{}_{:06d}.vtp", set.name(), set.name(), index);
         writeVtp<D>((fs::path(pvd.dir()) / rel).string(), set, out.scalars, out.vectors,
-                    out.tensors);
+                    out.tensors, vtkFormat_);
         blocks.emplace_back(set.name(), rel);
     };
     MaterialOutput wall;

@@ -78,6 +78,7 @@ private:
     void checkParticles() const;
 
     ParticleChecks checks_;
+    VtkFormat vtkFormat_;
     CommonSchemes<D> schemes_;
     KernelTable kernel_;
     double dx_ = 0.0;
