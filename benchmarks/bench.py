@@ -36,14 +36,14 @@ ROOT = HERE.parent
 # wrote no phase times).
 PHASES = ("neighbours", "wallLoop", "fluidLoop", "soilLoop", "soilLaw", "integration")
 
-# name -> (case directory, default dp values [m])
+# name -> (case directory relative to a source tree, default dp values [m])
 CASES = {
-    "damBreakDsph2D": (HERE / "damBreakDsph2D", "0.01"),
-    "damBreak2D": (ROOT / "tutorials" / "damBreak2D", "0.00142875"),
-    "damBreak3D": (ROOT / "tutorials" / "damBreak3D", None),
-    "periodicBox3D": (HERE / "periodicBox3D", None),
+    "damBreakDsph2D": ("benchmarks/damBreakDsph2D", "0.01"),
+    "damBreak2D": ("tutorials/damBreak2D", "0.00142875"),
+    "damBreak3D": ("tutorials/damBreak3D", None),
+    "periodicBox3D": ("benchmarks/periodicBox3D", None),
     # dry soil (Bui et al. 2008 column collapse), its own Symplectic: --integrator Symplectic
-    "granularCollapse2D": (ROOT / "tutorials" / "granularCollapse2D", "0.002"),
+    "granularCollapse2D": ("tutorials/granularCollapse2D", "0.002"),
 }
 
 
@@ -52,8 +52,10 @@ def set_line(path, key, value):
     db.set_key(path, key, value)
 
 
-def make_case(dst, name, dp, integrator, end_time, kernel=None):
-    src = CASES[name][0]
+def make_case(dst, name, dp, integrator, end_time, kernel=None, root=ROOT):
+    """A copy of the named case from the source tree `root` (a build reads the case layout of
+    its own sources), with the spacing, integrator, kernel and end time set."""
+    src = Path(root) / CASES[name][0]
     if dst.exists():
         db.shutil.rmtree(dst)
     db.shutil.copytree(src, dst, ignore=db.shutil.ignore_patterns("VTK", "log.*", "postProcessing"))
@@ -204,6 +206,8 @@ def main():
                     help="before each run wait up to this many s for other processes to use < 0.3 CPUs")
     ap.add_argument("--build", default=str(ROOT / "build"), help="build directory to measure")
     ap.add_argument("--baseline-build", help="a second build directory, run alternately")
+    ap.add_argument("--baseline-source", help="the source tree of --baseline-build, whose copy "
+                    "of the case it runs (default: this tree; needed when the case layout differs)")
     ap.add_argument("--csv", help="write every run and the summary to CSV (path prefix)")
     ap.add_argument("--markdown", help="write the summary table to this file")
     args = ap.parse_args()
@@ -217,17 +221,21 @@ def main():
     dps = (args.dp or CASES[args.case][1] or "").split(",")
     configs = [(dp, integ, int(th)) for dp in dps for integ in args.integrator.split(",")
                for th in args.threads.split(",")]
+    sources = {"new": ROOT, "baseline": Path(args.baseline_source or ROOT)}
     cases = {}
     for dp, integ, _ in configs:
-        if (dp, integ) not in cases:
-            cases[(dp, integ)] = make_case(runs_dir / f"{args.case}_dp{dp}_{integ}", args.case, dp or None, integ, args.end_time)
+        for build in builds:
+            if (build, dp, integ) not in cases:
+                cases[(build, dp, integ)] = make_case(
+                    runs_dir / f"{args.case}_dp{dp}_{integ}_{build}", args.case, dp or None, integ,
+                    args.end_time, root=sources[build])
     runs = []
     for rep in range(args.repeats):
         for dp, integ, th in configs:
             for build, bindir in bins.items():
                 if args.wait_quiet:
                     db.wait_for_quiet(args.wait_quiet, 0.3)
-                r = run_once(bindir, cases[(dp, integ)], th, args.steps, args.wait_policy)
+                r = run_once(bindir, cases[(build, dp, integ)], th, args.steps, args.wait_policy)
                 r.update(build=build, case=args.case, dp=dp, integrator=integ, threads=th, repeat=rep)
                 runs.append(r)
                 print(f"  {build:8s} dp {dp} {integ:10s} {th} thr: {r['particle_steps_per_s'] / 1e6:6.2f} M "
