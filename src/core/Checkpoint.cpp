@@ -195,16 +195,18 @@ template <int D> void CheckpointWriter::set(const ParticleSet<D>& s) {
     put(records_, static_cast<std::uint64_t>(n));
     put(records_, static_cast<std::uint32_t>(D));
     putBytes(records_, s.id().data(), n * sizeof(Index));
-    put(records_, static_cast<std::uint32_t>(s.scalars().size()));
-    for (const auto& [name, f] : s.scalars()) {
-        putString(records_, name);
-        putBytes(records_, f.data(), n * sizeof(double));
-    }
-    put(records_, static_cast<std::uint32_t>(s.vectors().size()));
-    for (const auto& [name, f] : s.vectors()) {
-        putString(records_, name);
-        putBytes(records_, f.data(), n * sizeof(Vec<D>));
-    }
+    auto fields = [&](const auto& map, std::size_t bytesPer) {
+        std::uint32_t kept = 0;
+        for (const auto& kv : map) kept += s.checkpointed(kv.first);
+        put(records_, kept);
+        for (const auto& [name, f] : map)
+            if (s.checkpointed(name)) {
+                putString(records_, name);
+                putBytes(records_, f.data(), n * bytesPer);
+            }
+    };
+    fields(s.scalars(), sizeof(double));
+    fields(s.vectors(), sizeof(Vec<D>));
     end(start);
 }
 
@@ -391,7 +393,9 @@ template <int D> void CheckpointReader::set(ParticleSet<D>& s) {
             c.getBytes(fieldOf(name).data(), n * bytesPer);
             seen.insert(name);
         }
-        if (seen.size() != map.size())
+        std::size_t kept = 0;
+        for (const auto& kv : map) kept += s.checkpointed(kv.first);
+        if (seen.size() != kept)
             inputError("{}: set '{}' lacks {} fields of this solver (stored: {}; here: {})",
                        origin_, s.name(), kind, fmt::join(seen, ", "),
                        fmt::join(namesOf(map), ", "));

@@ -3,6 +3,7 @@
 // is its own contiguous array, looked up by name once per loop (never per particle).
 
 #include "core/Error.h"
+#include "core/Field.h"
 #include "core/Types.h"
 
 #include <algorithm>
@@ -47,6 +48,53 @@ public:
 
     std::vector<Index>& id() { return id_; }
     const std::vector<Index>& id() const { return id_; }
+
+    /// Declares a physics field (core/Field.h) and adds its storage: the field, its components
+    /// for a tensor, and "<name>Rate" (of each component) when it is integrated. A name
+    /// declared again must have the same kind and unit.
+    void declare(const FieldSpec& spec) {
+        for (const auto& f : fields_)
+            if (f.name == spec.name) {
+                if (f.kind != spec.kind || f.unit != spec.unit)
+                    runError("field '{}' of set '{}' is declared as a {} [{}] and as a {} [{}]",
+                             spec.name, name_, kindName(f.kind), f.unit, kindName(spec.kind),
+                             spec.unit);
+                return;
+            }
+        if (spec.integrated && spec.kind == FieldKind::vector)
+            runError("field '{}' of set '{}': a vector field cannot be integrated", spec.name,
+                     name_);
+        fields_.push_back(spec);
+        for (const auto& c : storedScalars(spec)) {
+            addScalar(c);
+            if (spec.integrated) addScalar(c + "Rate");
+        }
+        if (spec.kind == FieldKind::vector) addVector(spec.name);
+    }
+    /// The declared fields, in declaration order.
+    const std::vector<FieldSpec>& fields() const { return fields_; }
+    /// The scalar arrays that hold a declared field: itself, or a tensor's components.
+    static std::vector<std::string> storedScalars(const FieldSpec& spec) {
+        if (spec.kind == FieldKind::vector) return {};
+        if (spec.kind == FieldKind::scalar) return {spec.name};
+        std::vector<std::string> out;
+        for (int k = 0; k < SymmetricTensorLayout<D>::count; ++k)
+            out.push_back(SymmetricTensorLayout<D>::component(spec.name, k));
+        return out;
+    }
+    /// Whether checkpoints keep the array `f` of this set: not the arrays of a field declared
+    /// with checkpointed false, nor the rates of an integrated one (each rate evaluation
+    /// recomputes them before they are used); every other array, declared or not, is kept.
+    bool checkpointed(const std::string& f) const {
+        for (const auto& spec : fields_) {
+            if (spec.kind == FieldKind::vector && spec.name == f) return spec.checkpointed;
+            for (const auto& c : storedScalars(spec)) {
+                if (c == f) return spec.checkpointed;
+                if (spec.integrated && c + "Rate" == f) return false;
+            }
+        }
+        return true;
+    }
 
     const std::map<std::string, ScalarField>& scalars() const { return scalars_; }
     const std::map<std::string, VectorField>& vectors() const { return vectors_; }
@@ -100,6 +148,7 @@ private:
     std::vector<Index> id_;
     std::map<std::string, ScalarField> scalars_;
     std::map<std::string, VectorField> vectors_;
+    std::vector<FieldSpec> fields_;
 };
 
 } // namespace tfsph

@@ -10,8 +10,8 @@
 #include "boundaries/BoundaryCondition.h"
 #include "core/CellList.h"
 #include "core/Dictionary.h"
+#include "core/Field.h"
 #include "core/ParticleSet.h"
-#include "io/VtkOutput.h"
 #include "models/kernels/KernelTable.h"
 #include "solvers/NeighbourLists.h"
 #include "solvers/PhaseTimes.h"
@@ -45,12 +45,6 @@ template <int D> struct PhaseState {
     double lastDt; ///< the step before this one [s] (the estimate before the first step)
 };
 
-/// What a material writes of its phase and of the walls.
-struct MaterialOutput {
-    std::vector<std::string> scalars, vectors;
-    std::vector<TensorOutput> tensors;
-};
-
 template <int D> class Material {
 public:
     static const char* category() { return "material"; }
@@ -59,9 +53,12 @@ public:
     /// Reads the phase's own schemes (system/sphSchemes phases.<name>, with the defaults of the
     /// material) once the scene's kernel, grid and spacing exist.
     virtual void configure(const Dictionary& schemes, const SceneFacts<D>& scene) = 0;
-    /// Adds the fields of the phase and those every wall set carries for it.
-    virtual void addFields(ParticleSet<D>& phase) = 0;
-    virtual void addWallFields(ParticleSet<D>& wall) = 0;
+    /// The fields of the phase and those every wall set carries for it, each declared once
+    /// with its unit and whether it is integrated, checkpointed and written (core/Field.h).
+    /// The integrator advances "density" and the positions and velocities itself; the other
+    /// integrated fields by their rates.
+    virtual std::vector<FieldSpec> fields() const = 0;
+    virtual std::vector<FieldSpec> wallFields() const = 0;
     /// A geometry block of this phase became particles [first, last) of the phase: reads the
     /// block's keys of this material (initial stress, hydrostatic start, ...).
     virtual void startBlock(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
@@ -69,8 +66,6 @@ public:
     /// Every block and wall set exists: initial densities and masses.
     virtual void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) = 0;
 
-    /// Scalar fields the integrator advances like the density, each by its "<field>Rate".
-    virtual std::vector<std::string> integratedScalars() const = 0;
     /// Whether the walls' density evolves by the continuity equation of this phase.
     virtual bool integratesWallDensity() const = 0;
 
@@ -88,8 +83,6 @@ public:
     virtual double referenceDensity() const = 0;
     virtual double soundSpeed() const = 0;
 
-    virtual MaterialOutput output() const = 0;
-    virtual MaterialOutput wallOutput() const = 0;
     /// Lines of the scene report for phase `name`: its models and active terms.
     virtual std::vector<std::string> describe(const std::string& name) const = 0;
     /// For a collapsed time step: the particles that limit it.

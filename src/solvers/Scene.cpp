@@ -51,7 +51,8 @@ template <int D> void Scene<D>::buildParticles(const Case& c) {
     const Dictionary& geometry = c.geometry();
     const int layers = static_cast<int>(std::ceil(kernel_.supportRadius() / dx_ - 1e-9));
     const ShapeContext ctx{dx_, layers};
-    for (auto& p : phases_) p.material->addFields(p.set);
+    for (auto& p : phases_)
+        for (const auto& f : p.material->fields()) p.set.declare(f);
     buildBlocks(geometry, ctx);
     buildWalls(geometry, c.boundaryConditions(), ctx);
     for (auto& p : phases_) p.material->start(p.set, walls_);
@@ -107,8 +108,30 @@ void Scene<D>::buildWalls(const Dictionary& geometry, const Dictionary& bcs,
     wallInteraction_ = std::move(walls.interaction);
     wallBcNames_ = std::move(walls.bcNames);
     for (auto& w : walls_)
-        for (auto& p : phases_) p.material->addWallFields(w);
+        for (auto& p : phases_)
+            for (const auto& f : p.material->wallFields()) w.declare(f);
 }
+
+namespace {
+/// The stored scalars that the integrator advances by their rates besides the density (which
+/// it advances itself): those of every integrated scalar and tensor field.
+template <int D> std::vector<std::string> integratedScalars(const ParticleSet<D>& set) {
+    std::vector<std::string> out;
+    for (const auto& f : set.fields())
+        if (f.integrated && f.name != "density")
+            for (const auto& c : ParticleSet<D>::storedScalars(f)) out.push_back(c);
+    return out;
+}
+
+/// A symmetric tensor field as the nine components of a VTK tensor array (2D: the in-plane
+/// components and zz; xz, yz are zero).
+template <int D> TensorOutput tensorOutput(const std::string& name) {
+    using L = SymmetricTensorLayout<D>;
+    auto c = [&](int k) { return k < L::count ? L::component(name, k) : std::string(); };
+    // Components by layout index: 0 xx, 1 yy, 2 zz, 3 xy, 4 xz, 5 yz.
+    return {name, {c(0), c(3), c(4), c(3), c(1), c(5), c(4), c(5), c(2)}};
+}
+} // namespace
 
 template <int D> PhaseState<D> Scene<D>::state(std::size_t k) const {
     // The materials' stages take the scene's sets by reference; the const stages (time-step
@@ -129,7 +152,7 @@ template <int D> std::vector<IntegratedSet<D>> Scene<D>::integratedSets() {
     std::vector<IntegratedSet<D>> out;
     bool wallDensity = false;
     for (auto& p : phases_) {
-        out.push_back({&p.set, true, p.material->integratedScalars()});
+        out.push_back({&p.set, true, integratedScalars(p.set)});
         wallDensity = wallDensity || p.material->integratesWallDensity();
     }
     if (wallDensity)
@@ -233,22 +256,23 @@ template <int D> void Scene<D>::write(PvdCollection& pvd, double time, int index
     ScopedPhase timer(times_, Phase::output);
     namespace fs = std::filesystem;
     std::vector<std::pair<std::string, std::string>> blocks;
-    auto one = [&](const ParticleSet<D>& set, const MaterialOutput& out) {
+    auto one = [&](const ParticleSet<D>& set) {
         fs::create_directories(fs::path(pvd.dir()) / set.name());
         std::string rel = fmt::format("{}/{}_{:06d}.vtp", set.name(), set.name(), index);
-        writeVtp<D>((fs::path(pvd.dir()) / rel).string(), set, out.scalars, out.vectors,
-                    out.tensors, vtkFormat_);
+        std::vector<std::string> scalars{"mass"}, vectors{"velocity"};
+        std::vector<TensorOutput> tensors;
+        for (const auto& f : set.fields()) {
+            if (!f.written) continue;
+            if (f.kind == FieldKind::scalar) scalars.push_back(f.name);
+            if (f.kind == FieldKind::vector) vectors.push_back(f.name);
+            if (f.kind == FieldKind::symmetricTensor) tensors.push_back(tensorOutput<D>(f.name));
+        }
+        writeVtp<D>((fs::path(pvd.dir()) / rel).string(), set, scalars, vectors, tensors,
+                    vtkFormat_);
         blocks.emplace_back(set.name(), rel);
     };
-    MaterialOutput wall;
-    for (const auto& p : phases_) {
-        one(p.set, p.material->output());
-        const MaterialOutput w = p.material->wallOutput();
-        wall.scalars.insert(wall.scalars.end(), w.scalars.begin(), w.scalars.end());
-        wall.vectors.insert(wall.vectors.end(), w.vectors.begin(), w.vectors.end());
-        wall.tensors.insert(wall.tensors.end(), w.tensors.begin(), w.tensors.end());
-    }
-    for (const auto& w : walls_) one(w, wall);
+    for (const auto& p : phases_) one(p.set);
+    for (const auto& w : walls_) one(w);
     pvd.add(time, blocks);
 }
 

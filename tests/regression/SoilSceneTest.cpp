@@ -53,9 +53,9 @@ Outcome run(const std::string& dir, double until) {
     const auto& soil = s.phase();
     for (std::size_t i = 0; i < soil.size(); ++i) {
         o.toe = std::max(o.toe, soil.position()[i][0]);
-        if (soil.scalars().count("phi")) {
-            o.phiMin = std::min(o.phiMin, soil.scalar("phi")[i]);
-            o.phiMax = std::max(o.phiMax, soil.scalar("phi")[i]);
+        if (soil.scalars().count("solidFraction")) {
+            o.phiMin = std::min(o.phiMin, soil.scalar("solidFraction")[i]);
+            o.phiMax = std::max(o.phiMax, soil.scalar("solidFraction")[i]);
         }
         o.psiMin = std::min(o.psiMin, soil.scalar("psi")[i]);
         o.psiMax = std::max(o.psiMax, soil.scalar("psi")[i]);
@@ -105,22 +105,25 @@ TEST(SoilScene, OutputArraysReadBack) {
     VtpData d = readVtp(dir + "/VTK/soil/soil_000000.vtp");
     const auto& soil = s.phase();
     ASSERT_EQ(d.points.size(), soil.size());
-    for (const char* a :
-         {"stress", "pressure", "density", "mass", "plasticStrain", "psi", "phi", "velocity", "id"})
+    for (const char* a : {"stress", "meanStress", "density", "mass", "plasticStrain", "psi",
+                          "solidFraction", "velocity", "id"})
         ASSERT_TRUE(d.arrays.count(a)) << a;
+    for (const char* a : {"pressure", "phi", "acceleration", "stress_xxRate"})
+        EXPECT_FALSE(d.arrays.count(a)) << a << ": not a field of the soil's output";
     ASSERT_EQ(d.arrays.at("stress").first, 9);
     const auto& sigma = d.arrays.at("stress").second;
-    const auto& p = d.arrays.at("pressure").second;
+    const auto& p = d.arrays.at("meanStress").second;
     for (std::size_t i = 0; i < soil.size(); ++i) {
         const Tensor3 t = soilStress<2>(soil, i);
         for (int r = 0; r < 3; ++r)
             for (int col = 0; col < 3; ++col) EXPECT_EQ(sigma[9 * i + 3 * r + col], t(r, col));
         EXPECT_DOUBLE_EQ(p[i], -t.trace() / 3.0);
-        EXPECT_EQ(d.arrays.at("phi").second[i], 0.6);
+        EXPECT_EQ(d.arrays.at("solidFraction").second[i], 0.6);
     }
     EXPECT_LT(*std::min_element(sigma.begin(), sigma.end()), -100.0) << "no stress built up";
     VtpData w = readVtp(dir + "/VTK/tank/tank_000000.vtp");
     EXPECT_EQ(w.arrays.at("stress").first, 9);
+    EXPECT_FALSE(w.arrays.count("mirrorVelocity")) << "the walls' scratch fields are not written";
 }
 
 } // namespace

@@ -14,7 +14,8 @@ namespace tfsph {
 
 namespace {
 constexpr const char* kPlasticStrain = "plasticStrain";
-constexpr const char* kVolumeFraction = "phi";
+constexpr const char* kVolumeFraction = "solidFraction"; // phi_s
+constexpr const char* kMeanStress = "meanStress";        // -tr(sigma) / 3
 
 template <int D> Eigen::Matrix<double, D, D> inPlane(const Tensor3& t) {
     return t.template topLeftCorner<D, D>();
@@ -72,27 +73,28 @@ void ElastoPlastic<D>::configure(const Dictionary& soil, const SceneFacts<D>& sc
                                                stressDiffusionName_));
 }
 
-template <int D> void ElastoPlastic<D>::addStressFields(ParticleSet<D>& set, bool rates) {
-    for (int k = 0; k < StressLayout<D>::count; ++k) {
-        set.addScalar(StressLayout<D>::names[k]);
-        if (rates) set.addScalar(rateName(StressLayout<D>::names[k]));
-    }
+// The solid volume fraction phi_s is a field only where it is known: the closure evolves it
+// (Eq. 7) or the case gives phi0.
+template <int D> std::vector<FieldSpec> ElastoPlastic<D>::fields() const {
+    using K = FieldKind;
+    std::vector<FieldSpec> out = {{"density", K::scalar, "kg/m^3", true, true, true},
+                                  {"stress", K::symmetricTensor, "Pa", true, true, true},
+                                  {kMeanStress, K::scalar, "Pa", false, true, true},
+                                  {kPlasticStrain, K::scalar, "-", true, true, true},
+                                  {"psi", K::scalar, "rad", false, true, true},
+                                  {"acceleration", K::vector, "m/s^2", false, false, false}};
+    if (hasVolumeFraction_)
+        out.push_back({kVolumeFraction, K::scalar, "-", dilatancy_->evolves(), true, true});
+    return out;
 }
 
-template <int D> void ElastoPlastic<D>::addFields(ParticleSet<D>& phase) {
-    for (const char* f : {"density", "densityRate", "pressure", "psi", kPlasticStrain})
-        phase.addScalar(f);
-    phase.addScalar(rateName(kPlasticStrain));
-    if (hasVolumeFraction_) phase.addScalar(kVolumeFraction);
-    if (dilatancy_->evolves()) phase.addScalar(rateName(kVolumeFraction));
-    phase.addVector("acceleration");
-    addStressFields(phase, true);
-}
-
-template <int D> void ElastoPlastic<D>::addWallFields(ParticleSet<D>& wall) {
-    wall.addScalar("density");
-    wall.addVector("mirrorVelocity");
-    addStressFields(wall, false);
+/// The walls carry the soil's density (fixed at rho0), and the Adami stress and mirrored
+/// velocity that each rate evaluation extrapolates onto them from the soil.
+template <int D> std::vector<FieldSpec> ElastoPlastic<D>::wallFields() const {
+    using K = FieldKind;
+    return {{"density", K::scalar, "kg/m^3", false, true, false},
+            {"stress", K::symmetricTensor, "Pa", false, false, true},
+            {"mirrorVelocity", K::vector, "m/s", false, false, false}};
 }
 
 template <int D>
@@ -118,14 +120,6 @@ void ElastoPlastic<D>::start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>&
         std::fill(phi.begin(), phi.end(), phi0_);
     }
     wallStressOverRho2_.resize(walls.size());
-}
-
-template <int D> std::vector<std::string> ElastoPlastic<D>::integratedScalars() const {
-    std::vector<std::string> out;
-    for (int k = 0; k < StressLayout<D>::count; ++k) out.push_back(StressLayout<D>::names[k]);
-    out.push_back(kPlasticStrain);
-    if (dilatancy_->evolves()) out.push_back(kVolumeFraction);
-    return out;
 }
 
 template <int D>
@@ -195,6 +189,13 @@ namespace {
 /// the cell search (+-L along a periodic axis where the pair is farther apart than L/2), so a
 /// pair gives the same bits as through CellList::forCandidates. Compiled out (PER = false) in a
 /// domain without periodic axes.
+/// One pair (i, j) of the soil loops: x_ij of the nearest image, r^2, W and F (both 0 beyond
+/// the support, where `in` is 0), grad_i W = F x_ij, v_ij, v_ij . grad_i W and v_ij . x_ij.
+template <int D> struct SoilPair {
+    std::array<double, D> e, gw, vij;
+    double r2, wk, F, in, vg, vr;
+};
+
 template <int D, bool PER> struct PeriodicImage {
     std::array<double, D> period{}, half{};
     explicit PeriodicImage(const Grid<D>& g) {
@@ -367,6 +368,24 @@ template <int D> template <bool PER> void ElastoPlastic<D>::soilRates(PhaseState
         wk *= in;
         F *= in;
     };
+    // The geometry of a pair, in the same operations and order for soil and wall neighbours.
+    auto pairAt = [&](const Vec<D>& xi, const Vec<D>& vi, const Vec<D>& xj, const Vec<D>& vj) {
+        SoilPair<D> p;
+        p.r2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+            p.e[d] = image.component(xi[d], xj[d], d);
+            p.r2 += p.e[d] * p.e[d];
+        }
+        kernelAt(p.r2, p.wk, p.F, p.in);
+        p.vg = 0.0, p.vr = 0.0;
+        for (int d = 0; d < D; ++d) {
+            p.gw[d] = p.F * p.e[d];
+            p.vij[d] = vi[d] - vj[d];
+            p.vg += p.vij[d] * p.gw[d];
+            p.vr += p.vij[d] * p.e[d];
+        }
+        return p;
+    };
     using L = StressLayout<D>;
     // Plain scalars per pair (no Eigen temporaries, which the compiler spilled to the stack in
     // the periodic loop), the same operations in the same order as the Eigen expressions of the
@@ -386,21 +405,9 @@ template <int D> template <bool PER> void ElastoPlastic<D>::soilRates(PhaseState
         const std::size_t count = own.size(i);
         for (std::size_t t = 0; t < count; ++t) {
             const std::uint32_t j = js[t]; // the list holds no self pair
-            std::array<double, D> e, gw, vij;
-            double r2 = 0.0;
-            for (int d = 0; d < D; ++d) {
-                e[d] = image.component(xi[d], x[j][d], d);
-                r2 += e[d] * e[d];
-            }
-            double wk, F, in;
-            kernelAt(r2, wk, F, in);
-            double vg = 0.0, vr = 0.0;
-            for (int d = 0; d < D; ++d) {
-                gw[d] = F * e[d];
-                vij[d] = vi[d] - v[j][d];
-                vg += vij[d] * gw[d];
-                vr += vij[d] * e[d];
-            }
+            const SoilPair<D> p = pairAt(xi, vi, x[j], v[j]);
+            const auto &gw = p.gw, &vij = p.vij;
+            const double r2 = p.r2, wk = p.wk, F = p.F, in = p.in, vg = p.vg, vr = p.vr;
             const double mj = m[j], rhoj = rho[j], volj = mj / rhoj;
             di += mj * vg;
             for (int a = 0; a < D; ++a)
@@ -441,21 +448,9 @@ template <int D> template <bool PER> void ElastoPlastic<D>::soilRates(PhaseState
             const std::size_t wcount = list.size(i);
             for (std::size_t t = 0; t < wcount; ++t) {
                 const std::uint32_t j = wjs[t];
-                std::array<double, D> e, gw, vij;
-                double r2 = 0.0;
-                for (int d = 0; d < D; ++d) {
-                    e[d] = image.component(xi[d], wx[j][d], d);
-                    r2 += e[d] * e[d];
-                }
-                double wk, F, in;
-                kernelAt(r2, wk, F, in);
-                double vg = 0.0, vr = 0.0;
-                for (int d = 0; d < D; ++d) {
-                    gw[d] = F * e[d];
-                    vij[d] = vi[d] - wv[j][d];
-                    vg += vij[d] * gw[d];
-                    vr += vij[d] * e[d];
-                }
+                const SoilPair<D> p = pairAt(xi, vi, wx[j], wv[j]);
+                const auto& gw = p.gw;
+                const double r2 = p.r2, in = p.in, vg = p.vg, vr = p.vr;
                 const double mj = wm[j], volj = mj / rho0_;
                 di += mj * vg;
                 // The wall's mirrored velocity: the soil shears against a no-slip wall and is
@@ -545,7 +540,7 @@ template <int D> bool ElastoPlastic<D>::damping(double time) const {
 template <int D> void ElastoPlastic<D>::stateChanged(PhaseState<D>& s) {
     const auto comp = stressColumns<D>(s.set);
     auto& plastic = s.set.scalar(kPlasticStrain);
-    auto& pressure = s.set.scalar("pressure");
+    auto& meanStress = s.set.scalar(kMeanStress);
     auto& psiField = s.set.scalar("psi");
     const bool evolves = dilatancy_->evolves();
     const double* phi = hasVolumeFraction_ ? s.set.scalar(kVolumeFraction).data() : nullptr;
@@ -556,7 +551,7 @@ template <int D> void ElastoPlastic<D>::stateChanged(PhaseState<D>& s) {
         Tensor3 sigma = loadTensor<D>(comp, i);
         plastic[i] += law_->returnToYieldSurface(sigma, psi);
         storeTensor<D>(comp, i, sigma);
-        pressure[i] = -sigma.trace() / 3.0;
+        meanStress[i] = -sigma.trace() / 3.0;
         psiField[i] = psi;
     }
 }
@@ -594,25 +589,6 @@ std::vector<std::string> ElastoPlastic<D>::describe(const std::string& name) con
 // constitutive rates use it), the once-only warning's counter, and the neighbour lists with the
 // positions they were built at (rebuilding them on restart would re-sort the soil and change the
 // order of the sums).
-template <int D> TensorOutput ElastoPlastic<D>::stressOutput() {
-    return {"stress", D == 2 ? std::array<std::string, 9>{"stress_xx", "stress_xy", "", "stress_xy",
-                                                          "stress_yy", "", "", "", "stress_zz"}
-                             : std::array<std::string, 9>{"stress_xx", "stress_xy", "stress_xz",
-                                                          "stress_xy", "stress_yy", "stress_yz",
-                                                          "stress_xz", "stress_yz", "stress_zz"}};
-}
-
-template <int D> MaterialOutput ElastoPlastic<D>::output() const {
-    MaterialOutput out{
-        {"pressure", "density", "mass", kPlasticStrain, "psi"}, {"velocity"}, {stressOutput()}};
-    if (hasVolumeFraction_) out.scalars.push_back(kVolumeFraction);
-    return out;
-}
-
-template <int D> MaterialOutput ElastoPlastic<D>::wallOutput() const {
-    return {{"mass"}, {"velocity"}, {stressOutput()}};
-}
-
 template <int D> std::string ElastoPlastic<D>::timeStepLimit(const ParticleSet<D>& phase) const {
     return largestMagnitude(phase, "acceleration", "phase");
 }

@@ -19,14 +19,11 @@
 
 namespace tfsph {
 
-/// Names of the stored components of a symmetric stress tensor: xx, yy, zz, xy in 2D (plane
-/// strain keeps zz), and xz, yz besides in 3D.
-template <int D> struct StressLayout {
-    static constexpr int count = D == 2 ? 4 : 6;
+/// The stored components of the stress field "stress" (core/Field.h): xx, yy, zz, xy in 2D
+/// (plane strain keeps zz), and xz, yz besides in 3D.
+template <int D> struct StressLayout : SymmetricTensorLayout<D> {
     static constexpr std::array<const char*, 6> names = {"stress_xx", "stress_yy", "stress_zz",
                                                          "stress_xy", "stress_xz", "stress_yz"};
-    static constexpr std::array<int, 6> row = {0, 1, 2, 0, 0, 1};
-    static constexpr std::array<int, 6> col = {0, 1, 2, 1, 2, 2};
 };
 
 /// The stress component arrays of a set (or their rates), looked up once per loop.
@@ -64,12 +61,11 @@ public:
     explicit ElastoPlastic(const Dictionary& properties);
 
     void configure(const Dictionary& schemes, const SceneFacts<D>& scene) override;
-    void addFields(ParticleSet<D>& phase) override;
-    void addWallFields(ParticleSet<D>& wall) override;
+    std::vector<FieldSpec> fields() const override;
+    std::vector<FieldSpec> wallFields() const override;
     void startBlock(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
                     std::size_t last) override;
     void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) override;
-    std::vector<std::string> integratedScalars() const override;
     bool integratesWallDensity() const override { return false; }
     void stateChanged(PhaseState<D>& s) override;
     void computeRates(PhaseState<D>& s) override;
@@ -78,15 +74,11 @@ public:
     double requestedTimeStep() const override { return requestedTimeStep_; }
     double referenceDensity() const override { return rho0_; }
     double soundSpeed() const override { return soundSpeed_; }
-    MaterialOutput output() const override;
-    MaterialOutput wallOutput() const override;
     std::vector<std::string> describe(const std::string& name) const override;
     std::string timeStepLimit(const ParticleSet<D>& phase) const override;
 
 private:
     const KernelTable& kernel() const { return *scene_.kernel; }
-    static TensorOutput stressOutput();
-    void addStressFields(ParticleSet<D>& set, bool rates);
     void initialStress(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
                        std::size_t last);
     void addGeostaticStress(ParticleSet<D>& phase, const Dictionary& geostatic, std::size_t first,

@@ -35,14 +35,22 @@ void WeaklyCompressible<D>::configure(const Dictionary& schemes, const SceneFact
     diffName_ = diffDict.get<std::string>("type");
 }
 
-template <int D> void WeaklyCompressible<D>::addFields(ParticleSet<D>& set) {
-    for (const char* f : {"density", "pressure", "soundSpeed", "densityRate"}) set.addScalar(f);
-    set.addVector("acceleration");
+// Pressure and sound speed follow from the density by the EOS at every state change; they
+// are kept in checkpoints all the same, since a resumed run does not re-evaluate the state.
+template <int D> std::vector<FieldSpec> WeaklyCompressible<D>::fields() const {
+    using K = FieldKind;
+    return {{"density", K::scalar, "kg/m^3", true, true, true},
+            {"pressure", K::scalar, "Pa", false, true, true},
+            {"soundSpeed", K::scalar, "m/s", false, true, false},
+            {"acceleration", K::vector, "m/s^2", false, false, false}};
 }
 
-template <int D> void WeaklyCompressible<D>::addWallFields(ParticleSet<D>& wall) {
-    addFields(wall);
-    wall.addVector("noSlipVelocity");
+/// Wall particles carry the water's density by their own continuity equation (E7), the
+/// pressure of the EOS, and the no-slip velocity that the laminar term sees (E8).
+template <int D> std::vector<FieldSpec> WeaklyCompressible<D>::wallFields() const {
+    auto out = fields();
+    out.push_back({"noSlipVelocity", FieldKind::vector, "m/s", false, false, false});
+    return out;
 }
 
 template <int D>
@@ -305,14 +313,6 @@ template <int D> void WeaklyCompressible<D>::evaluateEos(ParticleSet<D>& set) co
         const std::size_t b = n * t / nt, e = n * (t + 1) / nt;
         eos_->evaluate(rho + b, p + b, c + b, e - b);
     }
-}
-
-template <int D> MaterialOutput WeaklyCompressible<D>::output() const {
-    return {{"pressure", "density", "mass"}, {"velocity"}, {}};
-}
-
-template <int D> MaterialOutput WeaklyCompressible<D>::wallOutput() const {
-    return {{"pressure", "density", "mass"}, {"velocity"}, {}};
 }
 
 template <int D>

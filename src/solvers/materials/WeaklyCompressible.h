@@ -20,12 +20,11 @@ public:
     explicit WeaklyCompressible(const Dictionary& properties);
 
     void configure(const Dictionary& schemes, const SceneFacts<D>& scene) override;
-    void addFields(ParticleSet<D>& phase) override;
-    void addWallFields(ParticleSet<D>& wall) override;
+    std::vector<FieldSpec> fields() const override;
+    std::vector<FieldSpec> wallFields() const override;
     void startBlock(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
                     std::size_t last) override;
     void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) override;
-    std::vector<std::string> integratedScalars() const override { return {}; }
     bool integratesWallDensity() const override { return true; }
     void stateChanged(PhaseState<D>& s) override;
     void computeRates(PhaseState<D>& s) override;
@@ -33,8 +32,6 @@ public:
     double estimatedTimeStep() const override;
     double referenceDensity() const override { return eos_->rho0(); }
     double soundSpeed() const override { return eos_->c0(); }
-    MaterialOutput output() const override;
-    MaterialOutput wallOutput() const override;
     std::vector<std::string> describe(const std::string& name) const override;
     std::string timeStepLimit(const ParticleSet<D>& phase) const override;
 
