@@ -131,6 +131,21 @@ template <int D> TensorOutput tensorOutput(const std::string& name) {
     // Components by layout index: 0 xx, 1 yy, 2 zz, 3 xy, 4 xz, 5 yz.
     return {name, {c(0), c(3), c(4), c(3), c(1), c(5), c(4), c(5), c(2)}};
 }
+/// "density [kg/m^3] (integrated, written), ..." for the scene report.
+template <int D> std::string fieldList(const ParticleSet<D>& set) {
+    std::vector<std::string> out;
+    for (const auto& f : set.fields()) {
+        std::vector<std::string> flags;
+        if (f.integrated) flags.push_back("integrated");
+        if (f.written) flags.push_back("written");
+        if (!f.checkpointed) flags.push_back("not checkpointed");
+        out.push_back(
+            fmt::format("{} {}[{}]{}", f.name,
+                        f.kind == FieldKind::scalar ? "" : std::string(kindName(f.kind)) + " ",
+                        f.unit, flags.empty() ? "" : fmt::format(" ({})", fmt::join(flags, ", "))));
+    }
+    return fmt::format("{}", fmt::join(out, ", "));
+}
 } // namespace
 
 template <int D> PhaseState<D> Scene<D>::state(std::size_t k) const {
@@ -312,6 +327,7 @@ template <int D> std::vector<std::string> Scene<D>::describe() const {
     for (const auto& p : phases_) {
         const auto lines = p.material->describe(p.name);
         out.insert(out.end(), lines.begin(), lines.end());
+        out.push_back(fmt::format("  {} fields: {}", p.name, fieldList(p.set)));
     }
     std::vector<std::string> per;
     for (int d = 0; d < D; ++d)

@@ -160,7 +160,9 @@ TEST(Output, CheckCaseReportsCountsTermsAndCost) {
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     const std::string text = readAll(dir + "/check.txt");
     for (const char* s : {"all dictionaries valid", "3200 particles", "active terms",
-                          "estimated dt", "particle-steps", "min on"})
+                          "water fields: density [kg/m^3] (integrated, written), pressure [Pa]",
+                          "acceleration vector [m/s^2] (not checkpointed)", "estimated dt",
+                          "particle-steps", "min on"})
         EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
     EXPECT_FALSE(test::fs::exists(dir + "/VTK")) << "the checker writes no output";
 }
