@@ -6,6 +6,7 @@
 #include "core/Registry.h"
 #include "io/VtkOutput.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -68,9 +69,13 @@ template <int D> void Scene<D>::buildParticles(const Case& c) {
     lists_.attach(grid_, kernel_.supportRadius(), moving, fixed, false);
 }
 
-template <int D> void Scene<D>::buildBlocks(const Dictionary& geometry, const ShapeContext& ctx) {
+template <int D> std::vector<std::string> Scene<D>::phaseNames() const {
     std::vector<std::string> names;
     for (const auto& p : phases_) names.push_back(p.name);
+    return names;
+}
+
+template <int D> void Scene<D>::buildBlocks(const Dictionary& geometry, const ShapeContext& ctx) {
     const YAML::Node geometryDefaults = Defaults::dictionary("geometry");
     for (const auto& block : geometry.list("blocks", geometryDefaults["blockEntry"])) {
         const auto phaseName = block.get<std::string>("phase");
@@ -78,7 +83,7 @@ template <int D> void Scene<D>::buildBlocks(const Dictionary& geometry, const Sh
                                [&](const ScenePhase& p) { return p.name == phaseName; });
         if (it == phases_.end())
             block.fail("phase", fmt::format("unknown phase '{}'; phases of this case: {}",
-                                            phaseName, fmt::join(names, ", ")));
+                                            phaseName, fmt::join(phaseNames(), ", ")));
         auto pts = Registry<Shape<D>>::instance().create(block, "shape")->generate(ctx);
         const auto name = block.get<std::string>("name");
         if (pts.empty())
@@ -101,9 +106,7 @@ template <int D> void Scene<D>::buildBlocks(const Dictionary& geometry, const Sh
 template <int D>
 void Scene<D>::buildWalls(const Dictionary& geometry, const Dictionary& bcs,
                           const ShapeContext& ctx) {
-    std::vector<std::string> reserved;
-    for (const auto& p : phases_) reserved.push_back(p.name);
-    auto walls = buildWallSets<D>(geometry, bcs, ctx, grid_, reserved, nextId_);
+    auto walls = buildWallSets<D>(geometry, bcs, ctx, grid_, phaseNames(), nextId_);
     walls_ = std::move(walls.sets);
     wallInteraction_ = std::move(walls.interaction);
     wallBcNames_ = std::move(walls.bcNames);
@@ -261,10 +264,8 @@ template <int D> void Scene<D>::reportReducedStep(double dt, double requested) {
 }
 
 template <int D> Scene<D>::~Scene() {
-    std::vector<std::string> names;
-    for (const auto& p : phases_) names.push_back(p.name);
-    times_.writeIfRequested(fmt::format("{}", fmt::join(names, "+")).c_str(), particleCount(),
-                            steps_);
+    times_.writeIfRequested(fmt::format("{}", fmt::join(phaseNames(), "+")).c_str(),
+                            particleCount(), steps_);
 }
 
 template <int D> void Scene<D>::write(PvdCollection& pvd, double time, int index) const {

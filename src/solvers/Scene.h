@@ -69,6 +69,7 @@ private:
         std::vector<Block> blocks;
     };
     void readPhases(const Case& c);
+    std::vector<std::string> phaseNames() const;
     void buildParticles(const Case& c);
     void buildBlocks(const Dictionary& geometry, const ShapeContext& ctx);
     void buildWalls(const Dictionary& geometry, const Dictionary& bcs, const ShapeContext& ctx);
