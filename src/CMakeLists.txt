@@ -34,3 +34,9 @@ foreach(h ${TFSPH_HEADERS})
   get_filename_component(dir ${h} DIRECTORY)
   install(FILES ${h} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tfsph/${dir})
 endforeach()
+
+# The mixture's pair force is evaluated once from each side of a pair and must be the same
+# number with the opposite sign (momentum conserved to round-off): no fused multiply-add that the
+# compiler might form on one side only (-march=native).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solvers/interactions/TwoFluidMixture.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

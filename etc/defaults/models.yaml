@@ -12,6 +12,12 @@ material:                    # the material of a phase (constant/phaseProperties
     dilatancy: {type: none}  # none | PailhaPouliquen
     dampingCoefficient: 0    # [1/s] velocity damping xi (a -= xi v), for settling to a static state
     dampingEndTime: 0        # [s] damping acts while t < dampingEndTime; 0 = the whole run
+interaction:                 # an interaction between two phases (constant/phaseProperties interactions.<name>)
+  twoFluidMixture:           # water-soil mixture, seed paper Eqs. 4, 18-24; phases: [water, soil]
+    porePressure: relative   # relative: buoyancy with p' (Eqs. 19-21) | absolute: the naive -phi_s grad p
+    drag: {type: Darcy}      # Darcy | plugin
+drag:
+  Darcy: {hydraulicConductivity: 1.0e-3, referenceGravity: 9.81}  # k [m/s] (Table 1), g of k's definition [m/s^2]
 kernel:
   WendlandC2: {}
   CubicSpline: {}

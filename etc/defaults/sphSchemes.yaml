@@ -14,3 +14,9 @@ materials:                             # the defaults of a phase's schemes by it
     artificialStress: {type: none}       # MonaghanGray | none, against the tensile instability
     stressDiffusion: {type: none}        # MolteniColagrossi | none: delta-SPH diffusion of the stress
     timeStep: 0                          # [s] fixed time step; 0 = adaptive (a step above the stable one is reduced, with a warning)
+# interactions: the schemes of each interaction by its name in constant/phaseProperties; an
+#         interaction without an entry takes every default of its type below
+interactionTypes:                      # the defaults of an interaction's schemes by its type (not a key of a case)
+  twoFluidMixture:
+    volumeFractionReinitialisation: 40 # [steps] phi_l by Eq. 23 every N steps (Eq. 24 between); 0 = never
+    dragNumber: 1.0                    # [-] dt <= dragNumber / drag relaxation rate, in (0, 10); explicit drag is stable below 2

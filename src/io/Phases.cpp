@@ -51,13 +51,45 @@ void checkSchemesNamePhases(const Dictionary& schemes, const std::vector<std::st
 }
 
 /// The defaults of a phase's schemes by its material (the `materials:` map of the sphSchemes
-/// defaults; none for a material from a plugin, which keeps its defaults in its own code).
-YAML::Node schemeDefaults(const std::string& material) {
+/// defaults), or of an interaction's by its type (`interactionTypes:`); none for a model from a
+/// plugin, which keeps its defaults in its own code.
+YAML::Node schemeDefaults(const std::string& map, const std::string& model) {
     const YAML::Node defaults = Defaults::dictionary("sphSchemes");
-    const YAML::Node materials = defaults["materials"];
-    if (!materials.IsMap()) return YAML::Node();
-    const YAML::Node entry = materials[material];
+    const YAML::Node models = defaults[map];
+    if (!models.IsMap()) return YAML::Node();
+    const YAML::Node entry = models[model];
     return entry.IsDefined() && entry.IsMap() ? entry : YAML::Node();
+}
+
+std::array<std::string, 2> interactionPhases(const Dictionary& entry,
+                                             const std::vector<std::string>& names) {
+    const auto phases = entry.get<std::vector<std::string>>("phases");
+    if (phases.size() != 2 || phases[0] == phases[1])
+        entry.fail("phases", fmt::format("expected two distinct phase names [fluid, solid], found "
+                                         "[{}]",
+                                         fmt::join(phases, ", ")));
+    for (const auto& p : phases)
+        if (std::find(names.begin(), names.end(), p) == names.end())
+            entry.fail("phases", fmt::format("no phase is named '{}'; phases of this case: {}", p,
+                                             fmt::join(names, ", ")));
+    return {phases[0], phases[1]};
+}
+
+void checkEveryPhaseInteracts(const Dictionary& properties, const std::vector<std::string>& names,
+                              const std::vector<InteractionDefinition>& interactions) {
+    if (names.size() < 2) return;
+    for (const auto& n : names) {
+        const bool coupled = std::any_of(interactions.begin(), interactions.end(), [&](auto& i) {
+            return i.phases[0] == n || i.phases[1] == n;
+        });
+        if (!coupled)
+            properties.fail("phases",
+                            fmt::format("phase '{}' interacts with no other phase of this case "
+                                        "({}); add an entry to 'interactions:', e.g. "
+                                        "'interactions: {{mixture: {{type: twoFluidMixture, "
+                                        "phases: [water, soil]}}}}' (docs/caseReference.md)",
+                                        n, fmt::join(names, ", ")));
+    }
 }
 
 } // namespace
@@ -79,9 +111,39 @@ std::vector<PhaseDefinition> readPhases(const Case& c) {
     for (const auto& name : names) {
         const Dictionary p = phases.sub(name);
         const auto material = p.get<std::string>("material");
-        out.push_back(
-            {name, material, p, schemes.sub(name).withDefaults(schemeDefaults(material))});
+        out.push_back({name, material, p,
+                       schemes.sub(name).withDefaults(schemeDefaults("materials", material))});
     }
+    return out;
+}
+
+std::vector<InteractionDefinition> readInteractions(const Case& c,
+                                                    const std::vector<PhaseDefinition>& phases) {
+    std::vector<std::string> names;
+    for (const auto& p : phases) names.push_back(p.name);
+    const Dictionary& properties = c.phaseProperties();
+    const Dictionary entries = properties.sub("interactions");
+    const std::vector<std::string> interactionNames = entries.keys();
+    const Dictionary schemes = c.sphSchemes().sub("interactions");
+    for (const auto& n : schemes.keys())
+        if (std::find(interactionNames.begin(), interactionNames.end(), n) ==
+            interactionNames.end())
+            schemes.fail(n,
+                         fmt::format("no interaction of constant/phaseProperties is named "
+                                     "'{}'; interactions of this case: {}",
+                                     n,
+                                     interactionNames.empty()
+                                         ? std::string("none")
+                                         : fmt::format("{}", fmt::join(interactionNames, ", "))));
+    std::vector<InteractionDefinition> out;
+    for (const auto& name : interactionNames) {
+        checkName(entries, name);
+        const Dictionary entry = entries.sub(name);
+        const auto type = entry.get<std::string>("type");
+        out.push_back({name, type, interactionPhases(entry, names), entry,
+                       schemes.sub(name).withDefaults(schemeDefaults("interactionTypes", type))});
+    }
+    checkEveryPhaseInteracts(properties, names, out);
     return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include "io/Case.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,24 @@ struct PhaseDefinition {
     Dictionary schemes;    ///< system/sphSchemes phases.<name>
 };
 
+/// An interaction between two phases (constant/phaseProperties interactions.<name>).
+struct InteractionDefinition {
+    std::string name;
+    std::string type;                  ///< the registered Interaction: twoFluidMixture, ...
+    std::array<std::string, 2> phases; ///< [fluid, solid] for a mixture
+    Dictionary properties;             ///< constant/phaseProperties interactions.<name>
+    Dictionary schemes;                ///< system/sphSchemes interactions.<name>
+};
+
 /// Reads every phase, in file order. A case in the layout before phases had names (`water:` or
 /// `soil:` at the top of constant/phaseProperties, a phase's schemes at the top of
 /// system/sphSchemes) is refused with what to write instead.
 std::vector<PhaseDefinition> readPhases(const Case& c);
+
+/// Reads every interaction, in file order: each names two distinct phases of `phases`, and a
+/// case of several phases couples every phase to another (a phase on its own among others would
+/// be a second scene in one run).
+std::vector<InteractionDefinition> readInteractions(const Case& c,
+                                                    const std::vector<PhaseDefinition>& phases);
 
 } // namespace tfsph

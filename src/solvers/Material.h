@@ -66,6 +66,11 @@ public:
     /// Every block and wall set exists: initial densities and masses.
     virtual void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) = 0;
 
+    /// The phase is the skeleton of a mixture, immersed in a pore fluid of intrinsic density
+    /// `fluidDensity` [kg/m^3]: what stands for its weight at rest (a geostatic start, the stress
+    /// extrapolated onto walls) is the submerged weight. Called before any block starts.
+    virtual void immerse(double /*fluidDensity*/) {}
+
     /// Whether the walls' density evolves by the continuity equation of this phase.
     virtual bool integratesWallDensity() const = 0;
 

@@ -1,14 +1,14 @@
 #pragma once
-// The pair loops of the weaklyCompressible material (water). Each particle runs over its Verlet neighbour list
-// (NeighbourList.h) against structure-of-arrays copies of the neighbour fields. No branch per
-// pair: the support test (about one list entry in five lies in the skin, beyond the support,
-// in no predictable pattern) and the artificial-viscosity switch are factors and selects; the
-// kernel comes from the single-precision samples of KernelTable. Positions, x_ij and the
-// r^2 < R^2 test stay in double (coordinates of metres against spacings of millimetres);
-// every other per-pair quantity is single precision, as in DualSPHysics, and each particle's
-// sums are added in double. The density enters as rho - rho0, so that the small neighbour
-// differences of the diffusion term keep their digits. (Wide SIMD over the list was tried: with
-// the gathers it needs, GCC 12's code was no faster on AVX-512 and slower on SSE2.)
+// The pair loops of the weaklyCompressible material (water). Each particle runs over its Verlet
+// neighbour list (NeighbourList.h) against structure-of-arrays copies of the neighbour fields. No
+// branch per pair: the support test (about one list entry in five lies in the skin, beyond the
+// support, in no predictable pattern) and the artificial-viscosity switch are factors and selects;
+// the kernel comes from the single-precision samples of KernelTable. Positions, x_ij and the r^2 <
+// R^2 test stay in double (coordinates of metres against spacings of millimetres); every other
+// per-pair quantity is single precision, as in DualSPHysics, and each particle's sums are added in
+// double. The density enters as rho - rho0, so that the small neighbour differences of the
+// diffusion term keep their digits. (Wide SIMD over the list was tried: with the gathers it needs,
+// GCC 12's code was no faster on AVX-512 and slower on SSE2.)
 
 #include "core/Types.h"
 #include "models/kernels/KernelTable.h"
@@ -27,7 +27,9 @@ template <int D> struct PairFields {
     std::array<std::vector<double>, D> x;
     std::array<std::vector<float>, D> v;    ///< velocity
     std::array<std::vector<float>, D> vLam; ///< velocity seen by the laminar term (walls: no-slip)
-    std::vector<float> rho, drho, pr, c, m, vol; ///< rho, rho - rho0, p/rho^2, c, m, m/rho
+    std::vector<float> rho, drho, pr, c, m, vol; ///< rho, rho - rho0, p/rho^2 (VOL: p), c, m, m/rho
+    std::vector<float>
+        invRhoTilde; ///< VOL: phi_l / rho = 1 / rho~, the intrinsic density's inverse
 
     /// `lam`: keep a separate laminar velocity; otherwise the laminar term reads v.
     void resize(std::size_t n, bool lam) {
@@ -37,9 +39,10 @@ template <int D> struct PairFields {
     const std::array<std::vector<float>, D>& laminarVelocity() const {
         return vLam[0].size() == v[0].size() ? vLam : v;
     }
-    /// Copies particle k (the laminar velocity only where `lam` points to a separate field).
+    /// Copies particle k (the laminar velocity only where `lam` points to a separate field);
+    /// `volumeForm`: pr holds p itself (the pressure term of a mixture, fluidNeighbours VOL).
     void set(std::size_t k, const Vec<D>& xk, const Vec<D>& vk, const Vec<D>* lam, double rhok,
-             double rho0, double pk, double ck, double mk) {
+             double rho0, double pk, double ck, double mk, bool volumeForm = false) {
         for (int d = 0; d < D; ++d) {
             x[d][k] = xk[d];
             v[d][k] = static_cast<float>(vk[d]);
@@ -47,7 +50,7 @@ template <int D> struct PairFields {
         }
         rho[k] = static_cast<float>(rhok);
         drho[k] = static_cast<float>(rhok - rho0);
-        pr[k] = static_cast<float>(pk / (rhok * rhok));
+        pr[k] = static_cast<float>(volumeForm ? pk : pk / (rhok * rhok));
         c[k] = static_cast<float>(ck);
         m[k] = static_cast<float>(mk);
         vol[k] = static_cast<float>(mk / rhok);
@@ -78,6 +81,7 @@ template <int D, bool PER> inline double minimumImage(double e, const PairConsta
 template <int D> struct PairParticle {
     std::array<double, D> x;
     std::array<float, D> v;
+    float invRhoTilde = 0; ///< VOL: 1 / rho~
     float rho, drho, pr, c;
 };
 
@@ -96,13 +100,18 @@ inline KernelValue kernelSample(const KernelTable::FloatSamples& t, float r2) {
 /// Sums of one fluid particle over its neighbours.
 template <int D> struct FluidSums {
     std::array<double, D> a{};
-    double drho = 0, mu = 0; ///< mu: max |h v.x / (r^2 + eta^2)| (time step)
+    std::array<double, D> g{}; ///< VOL: sum V_j (p_i + p_j) grad W, the pressure gradient [Pa/m]
+    double drho = 0, mu = 0;   ///< mu: max |h v.x / (r^2 + eta^2)| (time step)
 };
 
 /// Adds the `m` neighbours js (of the set `n`) to the sums of fluid particle i: continuity
 /// (E1), diffusion (E2, DIFF), pressure (E3), artificial (E4, AV) and laminar (E5, LAM)
 /// viscosity. List entries beyond the support and the self pair (r = 0) add exactly zero.
-template <int D, bool AV, bool LAM, bool DIFF, bool PER>
+/// VOL: the pressure term of a mixture's water, seed paper Eq. 18's -phi_i grad p / rho_i, in
+/// the volume form -(1 / rho~_i) sum_j V_j (p_i + p_j) grad W (as the authors' code): the
+/// p/rho^2 form weighs p_i by rho_j / rho_i, off by the jump of the partial density at the
+/// mixture's edge, where V = dx^D is uniform; pr holds p.
+template <int D, bool AV, bool LAM, bool DIFF, bool PER, bool VOL = false>
 void fluidNeighbours(const PairParticle<D>& i, const PairFields<D>& n, const std::uint32_t* js,
                      std::size_t m, const PairConstants<D>& k, FluidSums<D>& out) {
     const double* x0 = n.x[0].data();
@@ -116,7 +125,8 @@ void fluidNeighbours(const PairParticle<D>& i, const PairFields<D>& n, const std
     const float* l2 = n.laminarVelocity()[D - 1].data();
     const float *rho = n.rho.data(), *drho = n.drho.data(), *pr = n.pr.data();
     const float *c = n.c.data(), *m_ = n.m.data(), *vol = n.vol.data();
-    float a0 = 0, a1 = 0, a2 = 0, di = 0, mui = 0;
+    float a0 = 0, a1 = 0, a2 = 0, di = 0, mui = 0, g0 = 0, g1 = 0, g2 = 0;
+    const float invRho = i.invRhoTilde;
     for (std::size_t t = 0; t < m; ++t) {
         const std::uint32_t j = js[t];
         const double ex = minimumImage<D, PER>(i.x[0] - x0[j], k, 0);
@@ -131,7 +141,7 @@ void fluidNeighbours(const PairParticle<D>& i, const PairFields<D>& n, const std
         const float vz = D == 3 ? i.v[D - 1] - v2[j] : 0.0f;
         const float vr = vx * dx + vy * dy + vz * dz, mj = m_[j];
         di += mj * vr * F;
-        float coef = i.pr + pr[j];
+        float coef = VOL ? 0.0f : i.pr + pr[j];
         const float rs = r2 + k.eta2;
         if constexpr (AV) {
             // One division for both 1/(r^2 + eta^2) and 1/rho_bar.
@@ -144,7 +154,14 @@ void fluidNeighbours(const PairParticle<D>& i, const PairFields<D>& n, const std
         } else {
             mui = std::max(mui, in * std::fabs(k.h * vr / rs));
         }
-        const float fp = mj * coef * F;
+        float fp = mj * coef * F;
+        if constexpr (VOL) {
+            const float gp = vol[j] * (i.pr + pr[j]) * F;
+            g0 += gp * dx;
+            g1 += gp * dy;
+            if constexpr (D == 3) g2 += gp * dz;
+            fp += gp * invRho;
+        }
         a0 -= fp * dx;
         a1 -= fp * dy;
         if constexpr (D == 3) a2 -= fp * dz;
@@ -164,6 +181,11 @@ void fluidNeighbours(const PairParticle<D>& i, const PairFields<D>& n, const std
     out.a[0] += a0;
     out.a[1] += a1;
     if constexpr (D == 3) out.a[D - 1] += a2;
+    if constexpr (VOL) {
+        out.g[0] += g0;
+        out.g[1] += g1;
+        if constexpr (D == 3) out.g[D - 1] += g2;
+    }
     out.drho += di;
     out.mu = std::max(out.mu, static_cast<double>(mui));
 }

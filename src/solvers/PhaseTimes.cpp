@@ -6,8 +6,8 @@
 namespace tfsph {
 
 const char* PhaseTimes::name(Phase p) {
-    static const char* names[count] = {"neighbours", "wallLoop",    "fluidLoop", "soilLoop",
-                                       "soilLaw",    "integration", "output"};
+    static const char* names[count] = {"neighbours", "wallLoop",    "fluidLoop",   "soilLoop",
+                                       "soilLaw",    "mixtureLoop", "integration", "output"};
     return names[index(p)];
 }
 

@@ -13,12 +13,21 @@
 
 namespace tfsph {
 
-enum class Phase { neighbours, wallLoop, fluidLoop, soilLoop, soilLaw, integration, output };
+enum class Phase {
+    neighbours,
+    wallLoop,
+    fluidLoop,
+    soilLoop,
+    soilLaw,
+    mixtureLoop,
+    integration,
+    output
+};
 
 class PhaseTimes {
 public:
     using Clock = std::chrono::steady_clock;
-    static constexpr int count = 7;
+    static constexpr int count = 8;
 
     void add(Phase p, Clock::time_point since) {
         add(p, std::chrono::duration<double>(Clock::now() - since).count());

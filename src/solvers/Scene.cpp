@@ -30,12 +30,6 @@ Scene<D>::Scene(const Case& c) : checks_(c.controlDict()), vtkFormat_(c.vtkForma
 
 template <int D> void Scene<D>::readPhases(const Case& c) {
     const std::vector<PhaseDefinition> definitions = tfsph::readPhases(c);
-    if (definitions.size() > 1)
-        c.phaseProperties().sub("phases").fail(
-            definitions[1].name,
-            fmt::format("a scene of several phases ({} and {}) needs the two-fluid water-soil "
-                        "coupling, which is not built yet; run one phase on its own",
-                        definitions[0].name, definitions[1].name));
     for (const auto& p : definitions)
         phases_.push_back(
             ScenePhase{p.name,
@@ -46,6 +40,47 @@ template <int D> void Scene<D>::readPhases(const Case& c) {
     const SceneFacts<D> facts{&kernel_, &grid_, gravity_, dx_, schemes_.cfl};
     for (std::size_t k = 0; k < phases_.size(); ++k)
         phases_[k].material->configure(definitions[k].schemes, facts);
+    readInteractions(c, definitions);
+}
+
+template <int D>
+void Scene<D>::readInteractions(const Case& c, const std::vector<PhaseDefinition>& definitions) {
+    const SceneFacts<D> facts{&kernel_, &grid_, gravity_, dx_, schemes_.cfl};
+    auto index = [&](const std::string& name) {
+        for (std::size_t k = 0; k < phases_.size(); ++k)
+            if (phases_[k].name == name) return k;
+        return phases_.size(); // readInteractions checked every name
+    };
+    for (const auto& d : tfsph::readInteractions(c, definitions)) {
+        SceneInteraction in{d.name, d.type, index(d.phases[0]), index(d.phases[1]),
+                            Registry<Interaction<D>>::instance().create(d.properties, "type")};
+        in.model->configure(d.schemes, facts, *phases_[in.fluid].material, d.phases[0],
+                            *phases_[in.solid].material, d.phases[1]);
+        interactions_.push_back(std::move(in));
+    }
+}
+
+template <int D> CoupledState<D> Scene<D>::coupled(std::size_t k) const {
+    auto& self = const_cast<Scene<D>&>(*this);
+    const auto& in = interactions_[k];
+    return {self.phases_[in.fluid].set,
+            self.phases_[in.solid].set,
+            self.walls_,
+            lists_,
+            in.fluid,
+            in.solid,
+            phases_.size(),
+            times_};
+}
+
+/// The interactions start from the materials' initial state, with the neighbour lists built.
+template <int D> void Scene<D>::startInteractions() {
+    if (interactions_.empty()) return;
+    lists_.update();
+    for (std::size_t k = 0; k < interactions_.size(); ++k) {
+        CoupledState<D> s = coupled(k);
+        interactions_[k].model->start(s);
+    }
 }
 
 template <int D> void Scene<D>::buildParticles(const Case& c) {
@@ -54,6 +89,10 @@ template <int D> void Scene<D>::buildParticles(const Case& c) {
     const ShapeContext ctx{dx_, layers};
     for (auto& p : phases_)
         for (const auto& f : p.material->fields()) p.set.declare(f);
+    for (auto& in : interactions_) {
+        for (const auto& f : in.model->fluidFields()) phases_[in.fluid].set.declare(f);
+        for (const auto& f : in.model->solidFields()) phases_[in.solid].set.declare(f);
+    }
     buildBlocks(geometry, ctx);
     buildWalls(geometry, c.boundaryConditions(), ctx);
     for (auto& p : phases_) p.material->start(p.set, walls_);
@@ -67,6 +106,7 @@ template <int D> void Scene<D>::buildParticles(const Case& c) {
     // No self pairs: every sum of a particle runs over its neighbours (a self pair would add
     // exactly zero to each, at the cost of a pair).
     lists_.attach(grid_, kernel_.supportRadius(), moving, fixed, false);
+    startInteractions();
 }
 
 template <int D> std::vector<std::string> Scene<D>::phaseNames() const {
@@ -110,9 +150,12 @@ void Scene<D>::buildWalls(const Dictionary& geometry, const Dictionary& bcs,
     walls_ = std::move(walls.sets);
     wallInteraction_ = std::move(walls.interaction);
     wallBcNames_ = std::move(walls.bcNames);
-    for (auto& w : walls_)
+    for (auto& w : walls_) {
         for (auto& p : phases_)
             for (const auto& f : p.material->wallFields()) w.declare(f);
+        for (auto& in : interactions_)
+            for (const auto& f : in.model->wallFields()) w.declare(f);
+    }
 }
 
 namespace {
@@ -187,18 +230,25 @@ template <int D> void Scene<D>::computeRates() {
         PhaseState<D> s = state(k);
         phases_[k].material->computeRates(s);
     }
+    for (std::size_t k = 0; k < interactions_.size(); ++k) {
+        CoupledState<D> s = coupled(k);
+        interactions_[k].model->addRates(s);
+    }
 }
 
 template <int D> double Scene<D>::stableTimeStep() const {
     double dt = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < phases_.size(); ++k)
         dt = std::min(dt, phases_[k].material->stableTimeStep(state(k)));
+    for (std::size_t k = 0; k < interactions_.size(); ++k)
+        dt = std::min(dt, interactions_[k].model->stableTimeStep(coupled(k)));
     return dt;
 }
 
 template <int D> double Scene<D>::estimatedTimeStep() const {
     double dt = std::numeric_limits<double>::infinity();
     for (const auto& p : phases_) dt = std::min(dt, p.material->estimatedTimeStep());
+    for (const auto& in : interactions_) dt = std::min(dt, in.model->estimatedTimeStep());
     return dt;
 }
 
@@ -208,6 +258,10 @@ template <int D> void Scene<D>::stateChanged() {
         if (checks_.removeEscaped) removeEscaped(p.set, "phase", grid_);
     }
     checkParticles();
+    for (std::size_t k = 0; k < interactions_.size(); ++k) {
+        CoupledState<D> s = coupled(k);
+        interactions_[k].model->stateChanged(s);
+    }
     for (std::size_t k = 0; k < phases_.size(); ++k) {
         PhaseState<D> s = state(k);
         phases_[k].material->stateChanged(s);
@@ -239,6 +293,10 @@ template <int D> double Scene<D>::advance(double dtMax) {
     const double ratesBefore = times_.rateSeconds();
     const double requested = requestedTimeStep();
     const bool fixed = requested > 0 && requested < dtMax;
+    for (std::size_t k = 0; k < interactions_.size(); ++k) {
+        CoupledState<D> s = coupled(k);
+        interactions_[k].model->beforeStep(s, step_);
+    }
     const double dt = schemes_.integrator->advance(*this, fixed ? requested : dtMax);
     if (fixed && dt < requested * (1.0 - 1e-12)) reportReducedStep(dt, requested);
     // Integration = the step minus its rate evaluations (updates, EOS, checks).
@@ -248,6 +306,7 @@ template <int D> double Scene<D>::advance(double dtMax) {
     lastDt_ = dt;
     time_ += dt;
     ++steps_;
+    ++step_;
     return dt;
 }
 
@@ -330,6 +389,11 @@ template <int D> std::vector<std::string> Scene<D>::describe() const {
         out.insert(out.end(), lines.begin(), lines.end());
         out.push_back(fmt::format("  {} fields: {}", p.name, fieldList(p.set)));
     }
+    for (const auto& in : interactions_) {
+        const auto lines = in.model->describe(fmt::format(
+            "{} ({}, {} + {})", in.name, in.type, phases_[in.fluid].name, phases_[in.solid].name));
+        out.insert(out.end(), lines.begin(), lines.end());
+    }
     std::vector<std::string> per;
     for (int d = 0; d < D; ++d)
         if (grid_.periodic(d)) per.push_back(std::string(1, "xyz"[d]));
@@ -348,6 +412,7 @@ template <int D> void Scene<D>::saveState(CheckpointWriter& out) const {
     out.scalar("Scene.time", time_);
     out.scalar("Scene.lastDt", lastDt_);
     out.integer("Scene.reducedSteps", reducedSteps_);
+    out.integer("Scene.step", step_);
     schemes_.integrator->saveState(out);
     lists_.save(out, "Scene.neighbourLists");
     for (const auto& p : phases_) p.material->saveState(out, "Scene." + p.name);
@@ -360,6 +425,7 @@ template <int D> void Scene<D>::loadState(CheckpointReader& in) {
     time_ = in.scalar("Scene.time");
     lastDt_ = in.scalar("Scene.lastDt");
     reducedSteps_ = in.integer("Scene.reducedSteps");
+    step_ = in.integer("Scene.step");
     schemes_.integrator->loadState(in);
     lists_.load(in, "Scene.neighbourLists");
     for (auto& p : phases_) p.material->loadState(in, "Scene." + p.name);

@@ -9,6 +9,7 @@
 #include "io/Phases.h"
 #include "io/shapes/Shape.h"
 #include "models/integrators/Integrator.h"
+#include "solvers/Interaction.h"
 #include "solvers/Material.h"
 #include "solvers/ParticleChecks.h"
 #include "solvers/SceneSetup.h"
@@ -68,7 +69,15 @@ private:
         std::unique_ptr<Material<D>> material;
         std::vector<Block> blocks;
     };
+    struct SceneInteraction {
+        std::string name, type;
+        std::size_t fluid, solid; ///< the phases it couples
+        std::unique_ptr<Interaction<D>> model;
+    };
     void readPhases(const Case& c);
+    void readInteractions(const Case& c, const std::vector<PhaseDefinition>& definitions);
+    void startInteractions();
+    CoupledState<D> coupled(std::size_t k) const;
     std::vector<std::string> phaseNames() const;
     void buildParticles(const Case& c);
     void buildBlocks(const Dictionary& geometry, const ShapeContext& ctx);
@@ -86,6 +95,7 @@ private:
     Vec<D> gravity_ = Vec<D>::Zero();
     Grid<D> grid_;
     std::vector<ScenePhase> phases_;
+    std::vector<SceneInteraction> interactions_;
     std::vector<ParticleSet<D>> walls_;
     std::vector<WallInteraction> wallInteraction_;
     std::vector<std::string> wallBcNames_;
@@ -93,7 +103,9 @@ private:
     NeighbourLists<D> lists_;
     Index nextId_ = 0;
     double time_ = 0.0, lastDt_ = 0.0;
-    long reducedSteps_ = 0, steps_ = 0;
+    long reducedSteps_ = 0;
+    long steps_ = 0; ///< steps of this run (the stage timers' report)
+    long step_ = 0;  ///< steps since t = 0 (restart continues it): the interactions' schedule
     mutable PhaseTimes times_;
 };
 

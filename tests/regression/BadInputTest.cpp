@@ -109,13 +109,46 @@ std::vector<BrokenCase> corpus() {
                              "{material: weaklyCompressible, rho0: 1000, c0: 15}\n");
          },
          {"constant/phaseProperties:", "'my water' is not a phase name", "letters, digits"}},
-        {"twoPhasesBeforeTheCoupling",
+        {"phaseWithoutInteraction",
          [](auto d) {
              set(d, "constant/phaseProperties", "phases.soil",
-                 "{material: elastoPlastic, rho0: 2000, law: {type: linearElastic, E: 1e6, nu: "
-                 "0.3}}");
+                 "{material: elastoPlastic, rho0: 1620, phi0: 0.6, law: {type: linearElastic, "
+                 "E: 1e6, nu: 0.3}}");
          },
-         {"constant/phaseProperties:", "phases.soil", "water and soil", "coupling"}},
+         {"constant/phaseProperties:", "'phases'", "phase 'water' interacts with no other",
+          "interactions:", "twoFluidMixture"}},
+        {"interactionWithUnknownPhase",
+         [](auto d) {
+             set(d, "constant/phaseProperties", "phases.soil",
+                 "{material: elastoPlastic, rho0: 1620, phi0: 0.6, law: {type: linearElastic, "
+                 "E: 1e6, nu: 0.3}}");
+             set(d, "constant/phaseProperties", "interactions",
+                 "{mixture: {type: twoFluidMixture, phases: [water, sand]}}");
+         },
+         {"constant/phaseProperties:", "interactions.mixture.phases", "no phase is named 'sand'",
+          "water, soil"}},
+        {"unknownPorePressureForm",
+         [](auto d) {
+             set(d, "constant/phaseProperties", "phases.soil",
+                 "{material: elastoPlastic, rho0: 1620, phi0: 0.6, law: {type: linearElastic, "
+                 "E: 1e6, nu: 0.3}}");
+             set(d, "constant/phaseProperties", "interactions",
+                 "{mixture: {type: twoFluidMixture, phases: [water, soil], porePressure: p}}");
+         },
+         {"constant/phaseProperties:", "interactions.mixture.porePressure", "relative", "absolute",
+          "exchange"}},
+        {"mixtureSoilWithoutSolidFraction",
+         [](auto d) {
+             set(d, "constant/phaseProperties", "phases.soil",
+                 "{material: elastoPlastic, rho0: 1620, law: {type: linearElastic, E: 1e6, nu: "
+                 "0.3}}");
+             set(d, "constant/phaseProperties", "interactions",
+                 "{mixture: {type: twoFluidMixture, phases: [water, soil]}}");
+         },
+         {"constant/phaseProperties:", "interactions.mixture", "phase 'soil'", "phi0"}},
+        {"schemesOfAnUnknownInteraction",
+         [](auto d) { set(d, "system/sphSchemes", "interactions", "{mix: {dragNumber: 1}}"); },
+         {"system/sphSchemes:", "interactions.mix", "no interaction", "none"}},
         {"unknownShape",
          [](auto d) { set(d, "constant/geometry", "blocks[0].shape", "circle"); },
          {"constant/geometry:", "unknown shape 'circle'", "box, tank"}},

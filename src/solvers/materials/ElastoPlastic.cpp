@@ -2,6 +2,7 @@
 
 #include "core/Registry.h"
 #include "solvers/ParticleChecks.h"
+#include "solvers/PeriodicImage.h"
 #include "solvers/SceneSetup.h"
 
 #include <Eigen/Eigenvalues>
@@ -88,12 +89,12 @@ template <int D> std::vector<FieldSpec> ElastoPlastic<D>::fields() const {
     return out;
 }
 
-/// The walls carry the soil's density (fixed at rho0), and the Adami stress and mirrored
-/// velocity that each rate evaluation extrapolates onto them from the soil.
+/// The walls carry the Adami stress and mirrored velocity that each rate evaluation
+/// extrapolates onto them from the soil. Their mass and density are the water's where a scene
+/// has water: the soil sees a wall particle as soil of density rho0 and volume dx^D.
 template <int D> std::vector<FieldSpec> ElastoPlastic<D>::wallFields() const {
     using K = FieldKind;
-    return {{"density", K::scalar, "kg/m^3", false, true, false},
-            {"stress", K::symmetricTensor, "Pa", false, false, true},
+    return {{"stress", K::symmetricTensor, "Pa", false, false, true},
             {"mirrorVelocity", K::vector, "m/s", false, false, false}};
 }
 
@@ -103,23 +104,24 @@ void ElastoPlastic<D>::startBlock(ParticleSet<D>& phase, const Dictionary& block
     initialStress(phase, block, first, last);
 }
 
-/// Density rho0 and mass rho0 dx^D for the phase and (as the soil sees them) the walls.
+/// Density rho0 and mass rho0 dx^D.
 template <int D>
 void ElastoPlastic<D>::start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) {
-    const double volume = std::pow(scene_.dx, D);
-    std::vector<ParticleSet<D>*> all{&phase};
-    for (auto& w : walls) all.push_back(&w);
-    for (auto* set : all) {
-        auto& rho = set->scalar("density");
-        auto& m = set->scalar("mass");
-        std::fill(rho.begin(), rho.end(), rho0_);
-        std::fill(m.begin(), m.end(), rho0_ * volume);
-    }
+    auto& rho = phase.scalar("density");
+    auto& m = phase.scalar("mass");
+    std::fill(rho.begin(), rho.end(), rho0_);
+    std::fill(m.begin(), m.end(), rho0_ * std::pow(scene_.dx, D));
     if (hasVolumeFraction_) {
         auto& phi = phase.scalar(kVolumeFraction);
         std::fill(phi.begin(), phi.end(), phi0_);
     }
     wallStressOverRho2_.resize(walls.size());
+}
+
+template <int D> void ElastoPlastic<D>::immerse(double fluidDensity) {
+    if (!hasVolumeFraction_)
+        runError("an immersed soil needs its solid volume fraction: give phi0");
+    poreFluidDensity_ = fluidDensity;
 }
 
 template <int D>
@@ -151,7 +153,8 @@ void ElastoPlastic<D>::addGeostaticStress(ParticleSet<D>& phase, const Dictionar
     // The block at rest behind its supports: below its surface s (half a spacing above its top
     // row, as the hydrostatic water start) the vertical stress carries the weight above,
     // sigma_v = -rho0 |g| (s - z), and every horizontal direction (sigma_zz of plane strain too)
-    // K0 sigma_v.
+    // K0 sigma_v. Immersed, the weight is the submerged one, (rho0 - phi0 rho~_w) |g|: the
+    // effective stress of the skeleton under the hydrostatic pore pressure.
     const Vec<D> up = -scene_.gravity / g;
     const auto& x = phase.position();
     const double surface = blockSurface<D>(x, first, last, up, scene_.dx);
@@ -161,7 +164,7 @@ void ElastoPlastic<D>::addGeostaticStress(ParticleSet<D>& phase, const Dictionar
         K0 * (Tensor3::Identity() - up3 * up3.transpose()) + up3 * up3.transpose();
     const auto comp = stressColumns<D>(phase);
     for (std::size_t i = first; i < last; ++i) {
-        const double sigmaV = -rho0_ * g * (surface - x[i].dot(up));
+        const double sigmaV = -(rho0_ - phi0_ * poreFluidDensity_) * g * (surface - x[i].dot(up));
         storeTensor<D>(comp, i, loadTensor<D>(comp, i) + sigmaV * direction);
     }
 }
@@ -185,47 +188,11 @@ template <int D> void ElastoPlastic<D>::computeRates(PhaseState<D>& s) {
 
 namespace {
 
-/// The nearest periodic image of x_j seen from x_i, as x_i - (x_j + shift) with the shift of
-/// the cell search (+-L along a periodic axis where the pair is farther apart than L/2), so a
-/// pair gives the same bits as through CellList::forCandidates. Compiled out (PER = false) in a
-/// domain without periodic axes.
 /// One pair (i, j) of the soil loops: x_ij of the nearest image, r^2, W and F (both 0 beyond
 /// the support, where `in` is 0), grad_i W = F x_ij, v_ij, v_ij . grad_i W and v_ij . x_ij.
 template <int D> struct SoilPair {
     std::array<double, D> e, gw, vij;
     double r2, wk, F, in, vg, vr;
-};
-
-template <int D, bool PER> struct PeriodicImage {
-    std::array<double, D> period{}, half{};
-    explicit PeriodicImage(const Grid<D>& g) {
-        for (int d = 0; d < D; ++d) {
-            period[d] = g.periodic(d) ? g.length(d) : 0.0;
-            half[d] = g.periodic(d) ? 0.5 * g.length(d) : std::numeric_limits<double>::infinity();
-        }
-    }
-    /// Component d of the image's x_i - x_j.
-    double component(double xi, double xj, int d) const {
-        if constexpr (!PER) {
-            return xi - xj;
-        } else {
-            const double e = xi - xj;
-            const double shift = e > half[d] ? period[d] : (e < -half[d] ? -period[d] : 0.0);
-            return xi - (xj + shift);
-        }
-    }
-    Vec<D> operator()(const Vec<D>& xi, const Vec<D>& xj) const {
-        if constexpr (!PER) {
-            return xi - xj;
-        } else {
-            Vec<D> shift;
-            for (int d = 0; d < D; ++d) {
-                const double e = xi[d] - xj[d];
-                shift[d] = e > half[d] ? period[d] : (e < -half[d] ? -period[d] : 0.0);
-            }
-            return xi - (xj + shift);
-        }
-    }
 };
 
 } // namespace
@@ -263,6 +230,8 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
     const auto& sx = s.set.position();
     const auto& sv = s.set.vector("velocity");
     const auto& srho = s.set.scalar("density");
+    const double* sphi = poreFluidDensity_ > 0 ? s.set.scalar(kVolumeFraction).data() : nullptr;
+    const double rhoF = poreFluidDensity_;
     const auto comp = stressColumns<D>(std::as_const(s.set));
     const auto wcomp = stressColumns<D>(set);
     auto& out = wallStressOverRho2_[w];
@@ -291,7 +260,8 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
             wk *= in;
             wsum += wk;
             sigma += wk * loadTensor<D>(comp, j);
-            weight += wk * srho[j] * g.dot(dxv);
+            // Immersed: the submerged weight (the buoyancy carries phi_s rho~_w g).
+            weight += wk * (sphi ? srho[j] - sphi[j] * rhoF : srho[j]) * g.dot(dxv);
             vsum += wk * sv[j];
             towardsSoil -= wk * dxv;
         }
@@ -342,12 +312,12 @@ template <int D> template <bool PER> void ElastoPlastic<D>::soilRates(PhaseState
     // The wall fields the loop reads, looked up once rather than per particle.
     struct WallFields {
         const Vec<D>*x, *v, *vMirror;
-        const double* m;
     };
     std::vector<WallFields> walls;
     for (const auto& set : s.walls)
         walls.push_back({set.position().data(), set.vector("velocity").data(),
-                         set.vector("mirrorVelocity").data(), set.scalar("mass").data()});
+                         set.vector("mirrorVelocity").data()});
+    const double wallMass = rho0_ * std::pow(scene_.dx, D);
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     velocityGradient_.resize(n);
     maxMu_.resize(n);
@@ -441,7 +411,6 @@ template <int D> template <bool PER> void ElastoPlastic<D>::soilRates(PhaseState
         }
         for (std::size_t w = 0; w < s.walls.size(); ++w) {
             const Vec<D>*wx = walls[w].x, *wv = walls[w].v, *wvMirror = walls[w].vMirror;
-            const double* wm = walls[w].m;
             const Mat* wS = wallStressOverRho2_[w].data();
             const NeighbourList& list = s.lists(s.self, s.firstWall + w);
             const std::uint32_t* wjs = list.begin(i);
@@ -451,7 +420,7 @@ template <int D> template <bool PER> void ElastoPlastic<D>::soilRates(PhaseState
                 const SoilPair<D> p = pairAt(xi, vi, wx[j], wv[j]);
                 const auto& gw = p.gw;
                 const double r2 = p.r2, in = p.in, vg = p.vg, vr = p.vr;
-                const double mj = wm[j], volj = mj / rho0_;
+                const double mj = wallMass, volj = mj / rho0_;
                 di += mj * vg;
                 // The wall's mirrored velocity: the soil shears against a no-slip wall and is
                 // only compressed by a free-slip one.

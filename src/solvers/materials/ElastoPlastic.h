@@ -66,6 +66,7 @@ public:
     void startBlock(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
                     std::size_t last) override;
     void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) override;
+    void immerse(double fluidDensity) override;
     bool integratesWallDensity() const override { return false; }
     void stateChanged(PhaseState<D>& s) override;
     void computeRates(PhaseState<D>& s) override;
@@ -96,6 +97,7 @@ private:
     ArtificialStressCoefficients artificialStress_;
     DensityDiffusionCoefficients stressDiffusion_;
     double rho0_ = 0.0, soundSpeed_ = 0.0, phi0_ = 0.0;
+    double poreFluidDensity_ = 0.0; ///< rho~ of the water it is immersed in; 0: dry
     bool hasVolumeFraction_ = false;
     double dampingCoefficient_ = 0.0, dampingEndTime_ = 0.0;
     double requestedTimeStep_ = 0.0; ///< phases.<name>.timeStep of sphSchemes; 0: adaptive

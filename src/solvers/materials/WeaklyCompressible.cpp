@@ -96,6 +96,15 @@ void WeaklyCompressible<D>::start(ParticleSet<D>& phase, std::vector<ParticleSet
     maxMu_.assign(phase.size(), 0.0);
 }
 
+/// Calls f(std::integral_constant<bool, b>): the instantiation of a loop is picked once per
+/// rate evaluation, never per pair.
+template <class F> static void withBool(bool b, F&& f) {
+    if (b)
+        f(std::true_type{});
+    else
+        f(std::false_type{});
+}
+
 template <int D> void WeaklyCompressible<D>::computeRates(PhaseState<D>& s) {
     {
         ScopedPhase t(s.times, Phase::neighbours);
@@ -111,22 +120,16 @@ template <int D> void WeaklyCompressible<D>::computeRates(PhaseState<D>& s) {
     }
     ScopedPhase t(s.times, Phase::fluidLoop);
     const bool av = av_.active(), lam = nu_ > 0, diff = diffusion_.active();
-    if (av && lam && diff)
-        fluidRates<true, true, true>(s);
-    else if (av && lam)
-        fluidRates<true, true, false>(s);
-    else if (av && diff)
-        fluidRates<true, false, true>(s);
-    else if (av)
-        fluidRates<true, false, false>(s);
-    else if (lam && diff)
-        fluidRates<false, true, true>(s);
-    else if (lam)
-        fluidRates<false, true, false>(s);
-    else if (diff)
-        fluidRates<false, false, true>(s);
-    else
-        fluidRates<false, false, false>(s);
+    const bool vol = liquidFraction(s.set) != nullptr;
+    withBool(av, [&](auto AV) {
+        withBool(lam, [&](auto LAM) {
+            withBool(diff, [&](auto DIFF) {
+                withBool(vol, [&](auto VOL) {
+                    fluidRates<AV.value, LAM.value, DIFF.value, VOL.value>(s);
+                });
+            });
+        });
+    });
 }
 
 template <int D>
@@ -140,11 +143,21 @@ void WeaklyCompressible<D>::copyPairFields(const ParticleSet<D>& set, const char
     const auto& c = set.scalar("soundSpeed");
     const auto& m = set.scalar("mass");
     const double rho0 = eos_->rho0();
+    const double* phi = liquidFraction(set);
+    const bool volumeForm = phi != nullptr;
     out.resize(x.size(), lam != nullptr);
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i)
-        out.set(i, x[i], v[i], lam ? lam + i : nullptr, rho[i], rho0, p[i], c[i], m[i]);
+        out.set(i, x[i], v[i], lam ? lam + i : nullptr, rho[i], rho0, p[i], c[i], m[i], volumeForm);
+    // In a mixture the density diffusion sees the intrinsic density rho~ - rho0, continuous
+    // across the mixture's edge where the partial density jumps with phi_l (and hydrostatic as
+    // the Fourtakas correction assumes).
+    out.invRhoTilde.resize(phi ? x.size() : 0);
+    for (std::size_t i = 0; i < out.invRhoTilde.size(); ++i) {
+        out.invRhoTilde[i] = static_cast<float>(phi[i] / rho[i]);
+        out.drho[i] = static_cast<float>(rho[i] / phi[i] - rho0);
+    }
 }
 
 template <int D> PairConstants<D> WeaklyCompressible<D>::pairConstants() const {
@@ -175,18 +188,24 @@ template <int D> PairConstants<D> WeaklyCompressible<D>::pairConstants() const {
 }
 
 template <int D>
-template <bool AV, bool LAM, bool DIFF>
+template <bool AV, bool LAM, bool DIFF, bool VOL>
 void WeaklyCompressible<D>::fluidRates(PhaseState<D>& s) {
     auto& acc = s.set.vector("acceleration");
     auto& drho = s.set.scalar("densityRate");
     const PairConstants<D> k = pairConstants();
     const Vec<D> gravity = scene_.gravity;
     maxMu_.resize(acc.size());
+    // A mixture that moves the water's pressure force between the phases reads its gradient.
+    Vec<D>* gradP = VOL && s.set.vectors().count("pressureGradient")
+                        ? s.set.vector("pressureGradient").data()
+                        : nullptr;
     const auto n = static_cast<std::ptrdiff_t>(acc.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         FluidSums<D> sums;
-        particleRates<AV, LAM, DIFF>(s, i, k, sums);
+        particleRates<AV, LAM, DIFF, VOL>(s, i, k, sums);
+        if (gradP)
+            for (int d = 0; d < D; ++d) gradP[i][d] = sums.g[d];
         for (int d = 0; d < D; ++d) acc[i][d] = sums.a[d] + gravity[d];
         drho[i] = sums.drho;
         maxMu_[i] = sums.mu;
@@ -209,25 +228,26 @@ template <class F> static void dispatch2(bool a, bool b, F&& f) {
 }
 
 template <int D>
-template <bool AV, bool LAM, bool DIFF>
+template <bool AV, bool LAM, bool DIFF, bool VOL>
 void WeaklyCompressible<D>::particleRates(const PhaseState<D>& s, std::size_t i,
                                           const PairConstants<D>& k, FluidSums<D>& sums) const {
     const auto& f = fluidPair_;
     PairParticle<D> pi;
     for (int d = 0; d < D; ++d) pi.x[d] = f.x[d][i], pi.v[d] = f.v[d][i];
     pi.rho = f.rho[i], pi.drho = f.drho[i], pi.pr = f.pr[i], pi.c = f.c[i];
+    if constexpr (VOL) pi.invRhoTilde = f.invRhoTilde[i];
     auto run = [&](auto per) {
         constexpr bool PER = decltype(per)::value;
         const auto& own = s.lists(s.self, s.self);
-        fluidNeighbours<D, AV, LAM, DIFF, PER>(pi, f, own.begin(i), own.size(i), k, sums);
+        fluidNeighbours<D, AV, LAM, DIFF, PER, VOL>(pi, f, own.begin(i), own.size(i), k, sums);
         // Wall neighbours: no diffusion; artificial viscosity if it acts on walls; the laminar
         // term against the no-slip velocity (E8), or none (free slip).
         for (std::size_t w = 0; w < s.walls.size(); ++w)
             dispatch2(
                 AV && av_.walls, LAM && s.wallInteraction[w].noSlip, [&](auto avw, auto lamw) {
                     const auto& list = s.lists(s.self, s.firstWall + w);
-                    fluidNeighbours<D, decltype(avw)::value, decltype(lamw)::value, false, PER>(
-                        pi, wallPair_[w], list.begin(i), list.size(i), k, sums);
+                    fluidNeighbours<D, decltype(avw)::value, decltype(lamw)::value, false, PER,
+                                    VOL>(pi, wallPair_[w], list.begin(i), list.size(i), k, sums);
                 });
     };
     if (k.periodic)
@@ -293,19 +313,40 @@ template <int D> double WeaklyCompressible<D>::estimatedTimeStep() const {
 
 template <int D> void WeaklyCompressible<D>::stateChanged(PhaseState<D>& s) {
     for (std::size_t w = 0; w < s.walls.size(); ++w)
-        if (s.wallInteraction[w].clampDensity)
-            for (auto& r : s.walls[w].scalar("density")) r = std::max(r, eos_->rho0());
+        if (s.wallInteraction[w].clampDensity) clampDensity(s.walls[w]);
     evaluateEos(s.set);
     for (auto& w : s.walls) evaluateEos(w);
 }
 
+/// A wall's density never drops below the reference (times phi_l in a mixture): a wall
+/// particle pulls no fluid towards it.
+template <int D> void WeaklyCompressible<D>::clampDensity(ParticleSet<D>& wall) const {
+    auto& rho = wall.scalar("density");
+    const double* phi = liquidFraction(wall);
+    const double rho0 = eos_->rho0();
+    for (std::size_t i = 0; i < rho.size(); ++i)
+        rho[i] = std::max(rho[i], phi ? phi[i] * rho0 : rho0);
+}
+
+/// phi_l of a set in a two-fluid mixture (which declares it), else null.
+template <int D> const double* WeaklyCompressible<D>::liquidFraction(const ParticleSet<D>& set) {
+    return set.scalars().count("liquidFraction") ? set.scalar("liquidFraction").data() : nullptr;
+}
+
 /// The EOS over one set, a contiguous chunk per thread (the EOS is per particle, so the result
-/// does not depend on the thread count).
-template <int D> void WeaklyCompressible<D>::evaluateEos(ParticleSet<D>& set) const {
+/// does not depend on the thread count). In a mixture the density is the partial one and the
+/// EOS takes the intrinsic density rho / phi_l.
+template <int D> void WeaklyCompressible<D>::evaluateEos(ParticleSet<D>& set) {
     const double* rho = set.scalar("density").data();
     double* p = set.scalar("pressure").data();
     double* c = set.scalar("soundSpeed").data();
+    const double* phi = liquidFraction(set);
     const std::size_t n = set.size();
+    if (phi) {
+        intrinsic_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) intrinsic_[i] = rho[i] / phi[i];
+        rho = intrinsic_.data();
+    }
 #pragma omp parallel
     {
         const auto t = static_cast<std::size_t>(omp_get_thread_num());

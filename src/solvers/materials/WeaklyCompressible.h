@@ -43,12 +43,14 @@ private:
     void copyPairFields(const ParticleSet<D>& set, const char* lamVelocity,
                         PairFields<D>& out) const;
     PairConstants<D> pairConstants() const;
-    template <bool AV, bool LAM, bool DIFF> void fluidRates(PhaseState<D>& s);
-    template <bool AV, bool LAM, bool DIFF>
+    template <bool AV, bool LAM, bool DIFF, bool VOL> void fluidRates(PhaseState<D>& s);
+    template <bool AV, bool LAM, bool DIFF, bool VOL>
     void particleRates(const PhaseState<D>& s, std::size_t i, const PairConstants<D>& k,
                        FluidSums<D>& sums) const;
     void wallRates(PhaseState<D>& s, std::size_t w);
-    void evaluateEos(ParticleSet<D>& set) const;
+    void evaluateEos(ParticleSet<D>& set);
+    void clampDensity(ParticleSet<D>& wall) const;
+    static const double* liquidFraction(const ParticleSet<D>& set);
 
     std::string eosName_, avName_, viscName_, diffName_;
     std::unique_ptr<EquationOfState> eos_;
@@ -60,6 +62,7 @@ private:
     std::vector<double> maxMu_; ///< per particle: max |h v.x/(r^2+eta^2)|, for the CFL
     PairFields<D> fluidPair_;   ///< the pair loops' copies, refreshed at every rate evaluation
     std::vector<PairFields<D>> wallPair_;
+    std::vector<double> intrinsic_; ///< rho / phi_l of a mixture's set, for its EOS
 };
 
 } // namespace tfsph

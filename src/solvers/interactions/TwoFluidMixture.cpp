@@ -1,0 +1,470 @@
+#include "solvers/interactions/TwoFluidMixture.h"
+
+#include "core/Registry.h"
+#include "models/integrators/Integrator.h"
+#include "solvers/PeriodicImage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tfsph {
+
+namespace {
+constexpr const char* kLiquidFraction = "liquidFraction";     // phi_l
+constexpr const char* kSolidFraction = "solidFraction";       // phi_s, the soil's own field
+constexpr const char* kPorePressure = "porePressure";         // p', Eq. 20
+constexpr const char* kPressureGradient = "pressureGradient"; // the water's, from its material
+
+bool declares(const std::vector<FieldSpec>& fields, const std::string& name) {
+    return std::any_of(fields.begin(), fields.end(),
+                       [&](const FieldSpec& f) { return f.name == name; });
+}
+
+/// One water-soil pair seen from the soil particle i: e = x_i - x_a of the nearest image, W and
+/// F (0 beyond the support). Both passes evaluate it with the soil first, so that the force each
+/// computes is the same number with the opposite sign.
+template <int D, bool PER> struct PairGeometry {
+    std::array<double, D> e;
+    double w, f;
+    PairGeometry(const PeriodicImage<D, PER>& image, const KernelTable& kernel, const Vec<D>& xSoil,
+                 const Vec<D>& xWater) {
+        double r2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+            e[d] = image.component(xSoil[d], xWater[d], d);
+            r2 += e[d] * e[d];
+        }
+        const double in = r2 < kernel.radius2() ? 1.0 : 0.0;
+        kernel.eval(r2 < kernel.radius2() ? r2 : 0.0, w, f);
+        w *= in;
+        f *= in;
+    }
+};
+
+/// What the pair force reads of a particle.
+template <int D> struct MixtureParticle {
+    Vec<D> v;
+    double volume, pressure; ///< V = m / rho; water: p, soil: p'
+};
+
+/// The drag between soil particle i and water particle a (Eqs. 4, 18, 22), the force on the
+/// soil [N]: V_i V_a C_d,a (v_a - v_i) W_ia, with C_d of the water particle; the water feels
+/// its opposite.
+template <int D, bool PER>
+std::array<double, D> dragForce(const PairGeometry<D, PER>& g, const MixtureParticle<D>& soil,
+                                const MixtureParticle<D>& water, double cd) {
+    const double drag = soil.volume * water.volume * cd * g.w;
+    std::array<double, D> out;
+    for (int d = 0; d < D; ++d) out[d] = drag * (water.v[d] - soil.v[d]);
+    return out;
+}
+
+/// The pore-pressure force of water particle a on soil particle i (Eqs. 19-22) [N]:
+/// -phi_i V_i V_a (p_a - p'_i) grad_i W_ia.
+template <int D, bool PER>
+std::array<double, D> buoyancyForce(const PairGeometry<D, PER>& g, const MixtureParticle<D>& soil,
+                                    double phi, const MixtureParticle<D>& water) {
+    const double b = -(phi * soil.volume * water.volume) * (water.pressure - soil.pressure) * g.f;
+    std::array<double, D> out;
+    for (int d = 0; d < D; ++d) out[d] = b * g.e[d];
+    return out;
+}
+/// The exchange form's share of the water's pressure force that soil particle i takes from
+/// water particle a [N]: -phi_i V_i V_a W_ia grad p_a on the soil, its opposite on the water.
+template <int D, bool PER>
+std::array<double, D> exchangeForce(const PairGeometry<D, PER>& g, double soilVolume, double phi,
+                                    double waterVolume, const Vec<D>& gradP) {
+    const double share = -(phi * soilVolume * waterVolume) * g.w;
+    std::array<double, D> out;
+    for (int d = 0; d < D; ++d) out[d] = share * gradP[d];
+    return out;
+}
+} // namespace
+
+template <int D>
+TwoFluidMixture<D>::TwoFluidMixture(const Dictionary& properties) : properties_(properties) {
+    Dictionary dragDict = properties.sub("drag");
+    drag_ = Registry<DragLaw>::instance().create(dragDict);
+    const auto form = properties.get<std::string>(
+        "porePressure", allowed::oneOf({"relative", "absolute", "exchange"}));
+    poreForce_ = form == "relative"   ? PoreForce::relative
+                 : form == "absolute" ? PoreForce::absolute
+                                      : PoreForce::exchange;
+}
+
+template <int D>
+void TwoFluidMixture<D>::configure(const Dictionary& schemes, const SceneFacts<D>& scene,
+                                   Material<D>& fluid, const std::string& fluidName,
+                                   Material<D>& solid, const std::string& solidName) {
+    scene_ = scene;
+    reinitialiseEvery_ = schemes.get<int>("volumeFractionReinitialisation", allowed::atLeast(0));
+    dragNumber_ = schemes.get<double>("dragNumber", allowed::range(0.0, 10.0, true, true));
+    if (!declares(fluid.fields(), "pressure"))
+        properties_.fail("phases", fmt::format("phase '{}' is the mixture's water but its "
+                                               "material has no pressure (use "
+                                               "weaklyCompressible)",
+                                               fluidName));
+    if (!declares(solid.fields(), kSolidFraction) || !declares(solid.fields(), "stress"))
+        properties_.fail("phases",
+                         fmt::format("phase '{}' is the mixture's soil: it needs a stress and "
+                                     "its solid volume fraction phi_s (elastoPlastic with phi0 "
+                                     "in constant/phaseProperties phases.{})",
+                                     solidName, solidName));
+    solid.immerse(fluid.referenceDensity());
+}
+
+// phi_l is integrated at the water (Eq. 24); p' is recomputed at every rate evaluation before
+// it is used. The walls' phi_l (their EOS) is that of the start; their phi_s follows the soil.
+template <int D> std::vector<FieldSpec> TwoFluidMixture<D>::fluidFields() const {
+    std::vector<FieldSpec> out = {{kLiquidFraction, FieldKind::scalar, "-", true, true, true}};
+    if (poreForce_ == PoreForce::exchange)
+        out.push_back({kPressureGradient, FieldKind::vector, "Pa/m", false, false, false});
+    return out;
+}
+template <int D> std::vector<FieldSpec> TwoFluidMixture<D>::solidFields() const {
+    return {{kPorePressure, FieldKind::scalar, "Pa", false, false, true}};
+}
+template <int D> std::vector<FieldSpec> TwoFluidMixture<D>::wallFields() const {
+    return {{kLiquidFraction, FieldKind::scalar, "-", false, true, true},
+            {kSolidFraction, FieldKind::scalar, "-", false, true, true}};
+}
+
+template <int D> template <class F> void TwoFluidMixture<D>::periodicOrNot(F&& f) const {
+    bool periodic = false;
+    for (int d = 0; d < D; ++d) periodic = periodic || scene_.grid->periodic(d);
+    if (periodic)
+        f(std::true_type{});
+    else
+        f(std::false_type{});
+}
+
+template <int D>
+auto TwoFluidMixture<D>::waterSources(const CoupledState<D>& s) const -> std::vector<WaterSource> {
+    auto source = [&](const ParticleSet<D>& set, const double* cd, std::size_t listSet) {
+        return WaterSource{set.position().data(),         set.vector("velocity").data(),
+                           set.scalar("mass").data(),     set.scalar("density").data(),
+                           set.scalar("pressure").data(), cd,
+                           &s.lists(s.solidSet, listSet)};
+    };
+    std::vector<WaterSource> out{source(s.fluid, dragCoefficient_.data(), s.fluidSet)};
+    for (std::size_t w = 0; w < s.walls.size(); ++w)
+        out.push_back(source(s.walls[w], wallDrag_[w].data(), s.firstWall + w));
+    return out;
+}
+
+template <int D>
+auto TwoFluidMixture<D>::soilSources(const CoupledState<D>& s) const -> std::vector<SoilSource> {
+    auto source = [&](const ParticleSet<D>& set, std::size_t listSet) {
+        return SoilSource{set.position().data(),
+                          set.vector("velocity").data(),
+                          set.scalar("mass").data(),
+                          set.scalar("density").data(),
+                          set.scalar(kSolidFraction).data(),
+                          &s.lists(s.fluidSet, listSet)};
+    };
+    std::vector<SoilSource> out{source(s.solid, s.solidSet)};
+    for (std::size_t w = 0; w < s.walls.size(); ++w)
+        out.push_back(source(s.walls[w], s.firstWall + w));
+    return out;
+}
+
+/// phi_s of wall set w: the soil's solid volume over the water's volume in each wall particle's
+/// kernel (over the soil's own volume where that is larger: a dry patch), 0 without soil.
+template <int D>
+template <bool PER>
+void TwoFluidMixture<D>::wallSolidFraction(CoupledState<D>& s, std::size_t w) const {
+    auto& wall = s.walls[w];
+    const auto& x = wall.position();
+    auto& out = wall.scalar(kSolidFraction);
+    const auto& sx = s.solid.position();
+    const auto& sm = s.solid.scalar("mass");
+    const auto& srho = s.solid.scalar("density");
+    const auto& sphi = s.solid.scalar(kSolidFraction);
+    const auto& fx = s.fluid.position();
+    const auto& fm = s.fluid.scalar("mass");
+    const auto& frho = s.fluid.scalar("density");
+    const NeighbourList& soil = s.lists(s.firstWall + w, s.solidSet);
+    const NeighbourList& water = s.lists(s.firstWall + w, s.fluidSet);
+    const PeriodicImage<D, PER> image(*scene_.grid);
+    const KernelTable& kernel = *scene_.kernel;
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+        double solidVolume = 0.0, soilVolume = 0.0, waterVolume = 0.0;
+        for (std::size_t t = 0; t < soil.size(k); ++t) {
+            const std::uint32_t j = soil.begin(k)[t];
+            const PairGeometry<D, PER> g(image, kernel, sx[j], x[k]);
+            soilVolume += sm[j] / srho[j] * g.w;
+            solidVolume += sm[j] / srho[j] * sphi[j] * g.w;
+        }
+        for (std::size_t t = 0; t < water.size(k); ++t) {
+            const std::uint32_t a = water.begin(k)[t];
+            const PairGeometry<D, PER> g(image, kernel, x[k], fx[a]);
+            waterVolume += fm[a] / frho[a] * g.w;
+        }
+        const double volume = std::max(soilVolume, waterVolume);
+        out[k] = volume > 0 ? solidVolume / volume : 0.0;
+    }
+}
+
+/// Eq. 23: phi_l = 1 - sum_j V_j phi_j W_aj over the soil and the walls, V_j phi_j the solid
+/// volume of j.
+template <int D>
+template <bool PER>
+void TwoFluidMixture<D>::liquidFraction(const CoupledState<D>& s, double* out) const {
+    const auto& x = s.fluid.position();
+    const auto sources = soilSources(s);
+    const PeriodicImage<D, PER> image(*scene_.grid);
+    const KernelTable& kernel = *scene_.kernel;
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t a = 0; a < n; ++a) {
+        double solidVolume = 0.0;
+        for (const auto& src : sources)
+            for (std::size_t t = 0; t < src.list->size(a); ++t) {
+                const std::uint32_t j = src.list->begin(a)[t];
+                const PairGeometry<D, PER> g(image, kernel, src.x[j], x[a]);
+                solidVolume += src.m[j] / src.rho[j] * src.phi[j] * g.w;
+            }
+        out[a] = 1.0 - solidVolume;
+    }
+}
+
+template <int D> void TwoFluidMixture<D>::updateLiquidFraction(CoupledState<D>& s) const {
+    periodicOrNot([&](auto per) {
+        liquidFraction<decltype(per)::value>(s, s.fluid.scalar(kLiquidFraction).data());
+    });
+}
+
+/// phi_s at the walls, then phi_l by Eq. 23 at the water and 1 - phi_s at the walls; the
+/// water's density and mass, and the walls', become partial: phi_l times the intrinsic density
+/// of the materials' start.
+template <int D> void TwoFluidMixture<D>::start(CoupledState<D>& s) {
+    periodicOrNot([&](auto per) {
+        for (std::size_t w = 0; w < s.walls.size(); ++w)
+            wallSolidFraction<decltype(per)::value>(s, w);
+    });
+    updateLiquidFraction(s);
+    auto scale = [&](ParticleSet<D>& set) {
+        auto& phi = set.scalar(kLiquidFraction);
+        auto& rho = set.scalar("density");
+        auto& m = set.scalar("mass");
+        for (std::size_t i = 0; i < set.size(); ++i) {
+            if (phi[i] <= 0.0)
+                runError("the soil leaves no room for water particle id {} of set '{}' at ({}) "
+                         "(phi_l = {:.3g} by Eq. 23): the soil's phi0 or its particle spacing "
+                         "is wrong",
+                         set.id()[i], set.name(), fmt::join(set.position()[i], " "), phi[i]);
+            rho[i] *= phi[i];
+            m[i] *= phi[i];
+        }
+    };
+    scale(s.fluid);
+    for (auto& w : s.walls) {
+        auto& phi = w.scalar(kLiquidFraction);
+        const auto& phiS = w.scalar(kSolidFraction);
+        for (std::size_t k = 0; k < w.size(); ++k) phi[k] = 1.0 - phiS[k];
+        scale(w);
+    }
+    dragCoefficients(s.fluid, dragCoefficient_);
+    const double c = *std::max_element(dragCoefficient_.begin(), dragCoefficient_.end());
+    double rhoMin = std::numeric_limits<double>::infinity();
+    for (double r : s.fluid.scalar("density")) rhoMin = std::min(rhoMin, r);
+    for (double r : s.solid.scalar("density")) rhoMin = std::min(rhoMin, r);
+    // Before the first rate evaluation: the relaxation rate where the kernel sums are 1.
+    estimatedTimeStep_ =
+        c > 0 ? dragNumber_ * rhoMin / (2.0 * c) : std::numeric_limits<double>::infinity();
+}
+
+template <int D> void TwoFluidMixture<D>::beforeStep(CoupledState<D>& s, long step) {
+    if (reinitialiseEvery_ == 0 || step == 0 || step % reinitialiseEvery_ != 0) return;
+    updateLiquidFraction(s);
+}
+
+template <int D> void TwoFluidMixture<D>::stateChanged(CoupledState<D>& s) {
+    periodicOrNot([&](auto per) {
+        for (std::size_t w = 0; w < s.walls.size(); ++w)
+            wallSolidFraction<decltype(per)::value>(s, w);
+    });
+}
+
+template <int D>
+void TwoFluidMixture<D>::dragCoefficients(const ParticleSet<D>& set,
+                                          std::vector<double>& out) const {
+    const auto& rho = set.scalar("density");
+    const auto& phi = set.scalar(kLiquidFraction);
+    const std::size_t n = set.size();
+    intrinsicDensity_.resize(n);
+    out.resize(n);
+    for (std::size_t a = 0; a < n; ++a) intrinsicDensity_[a] = rho[a] / phi[a];
+    drag_->coefficients(phi.data(), intrinsicDensity_.data(), out.data(), n);
+}
+
+/// Eq. 20: p'_i = sum_a V_a p_a W_ia over the water and the walls.
+template <int D>
+template <bool PER>
+void TwoFluidMixture<D>::porePressure(CoupledState<D>& s) const {
+    const auto& x = s.solid.position();
+    auto& pp = s.solid.scalar(kPorePressure);
+    const auto sources = waterSources(s);
+    const PeriodicImage<D, PER> image(*scene_.grid);
+    const KernelTable& kernel = *scene_.kernel;
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        double sum = 0.0;
+        for (const auto& src : sources)
+            for (std::size_t t = 0; t < src.list->size(i); ++t) {
+                const std::uint32_t a = src.list->begin(i)[t];
+                const PairGeometry<D, PER> g(image, kernel, x[i], src.x[a]);
+                sum += src.m[a] / src.rho[a] * src.p[a] * g.w;
+            }
+        pp[i] = sum;
+    }
+}
+
+template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {
+    ScopedPhase t(s.times, Phase::mixtureLoop);
+    dragCoefficients(s.fluid, dragCoefficient_);
+    wallDrag_.resize(s.walls.size());
+    for (std::size_t w = 0; w < s.walls.size(); ++w) dragCoefficients(s.walls[w], wallDrag_[w]);
+    periodicOrNot([&](auto per) {
+        constexpr bool PER = decltype(per)::value;
+        porePressure<PER>(s);
+        fluidRates<PER>(s);
+        solidRates<PER>(s);
+    });
+}
+
+/// At each water particle: d phi_l / dt (Eq. 24) and the reaction of the drag of every soil
+/// (and wall) neighbour. The water's share of the pressure gradient, -phi_l grad p, is its
+/// material's pressure term (Eq. 18, the EOS of rho~ and the factor phi_l).
+template <int D> template <bool PER> void TwoFluidMixture<D>::fluidRates(CoupledState<D>& s) {
+    const auto& x = s.fluid.position();
+    const auto& v = s.fluid.vector("velocity");
+    const auto& m = s.fluid.scalar("mass");
+    const auto& rho = s.fluid.scalar("density");
+    const auto& p = s.fluid.scalar("pressure");
+    auto& acc = s.fluid.vector("acceleration");
+    auto& phiRate = s.fluid.scalar(rateName(kLiquidFraction));
+    const auto& phiL = s.fluid.scalar(kLiquidFraction);
+    const bool exchange = poreForce_ == PoreForce::exchange;
+    const Vec<D>* gradP = exchange ? s.fluid.vector(kPressureGradient).data() : nullptr;
+    const auto sources = soilSources(s);
+    const PeriodicImage<D, PER> image(*scene_.grid);
+    const KernelTable& kernel = *scene_.kernel;
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+    fluidRelaxation_.resize(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t a = 0; a < n; ++a) {
+        const MixtureParticle<D> water{v[a], m[a] / rho[a], p[a]};
+        const double cd = dragCoefficient_[a];
+        std::array<double, D> force{};
+        double dphi = 0.0, relax = 0.0;
+        for (const auto& src : sources)
+            for (std::size_t t = 0; t < src.list->size(a); ++t) {
+                const std::uint32_t i = src.list->begin(a)[t];
+                const PairGeometry<D, PER> g(image, kernel, src.x[i], x[a]);
+                const MixtureParticle<D> soil{src.v[i], src.m[i] / src.rho[i], 0.0};
+                auto f = dragForce(g, soil, water, cd);
+                if (exchange) {
+                    const auto e =
+                        exchangeForce(g, soil.volume, src.phi[i], water.volume, gradP[a]);
+                    for (int d = 0; d < D; ++d) f[d] += e[d];
+                }
+                double vg = 0.0; // v_ai . grad_a W_ai, grad_a W_ai = -F e
+                for (int d = 0; d < D; ++d) {
+                    force[d] -= f[d];
+                    vg -= (v[a][d] - src.v[i][d]) * g.f * g.e[d];
+                }
+                dphi -= soil.volume * src.phi[i] * vg; // Eq. 24
+                relax += soil.volume * g.w;
+            }
+        // Exchange: the material applied -phi_l V_a grad p_a (Eq. 18); the pairs carry the
+        // soil's share, so the water keeps -V_a grad p_a plus their reaction.
+        if (exchange)
+            for (int d = 0; d < D; ++d) force[d] -= (1.0 - phiL[a]) * water.volume * gradP[a][d];
+        for (int d = 0; d < D; ++d) acc[a][d] += force[d] / m[a];
+        phiRate[a] = dphi;
+        fluidRelaxation_[a] = cd * relax / rho[a];
+    }
+}
+
+/// At each soil particle: the buoyancy and drag of every water (and wall) neighbour.
+template <int D> template <bool PER> void TwoFluidMixture<D>::solidRates(CoupledState<D>& s) {
+    const auto& x = s.solid.position();
+    const auto& v = s.solid.vector("velocity");
+    const auto& m = s.solid.scalar("mass");
+    const auto& rho = s.solid.scalar("density");
+    const auto& phi = s.solid.scalar(kSolidFraction);
+    const auto& pp = s.solid.scalar(kPorePressure);
+    auto& acc = s.solid.vector("acceleration");
+    const auto sources = waterSources(s);
+    const PeriodicImage<D, PER> image(*scene_.grid);
+    const KernelTable& kernel = *scene_.kernel;
+    const bool relative = poreForce_ == PoreForce::relative;
+    const bool exchange = poreForce_ == PoreForce::exchange;
+    const Vec<D>* gradP = exchange ? s.fluid.vector(kPressureGradient).data() : nullptr;
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+    solidRelaxation_.resize(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const MixtureParticle<D> soil{v[i], m[i] / rho[i], relative ? pp[i] : 0.0};
+        std::array<double, D> force{};
+        double relax = 0.0;
+        for (std::size_t k = 0; k < sources.size(); ++k) {
+            const auto& src = sources[k];
+            for (std::size_t t = 0; t < src.list->size(i); ++t) {
+                const std::uint32_t a = src.list->begin(i)[t];
+                const PairGeometry<D, PER> g(image, kernel, x[i], src.x[a]);
+                const MixtureParticle<D> water{src.v[a], src.m[a] / src.rho[a], src.p[a]};
+                auto f = dragForce(g, soil, water, src.cd[a]);
+                // Exchange: only water particles carry a pressure force to share (k = 0).
+                const auto b = !exchange ? buoyancyForce(g, soil, phi[i], water)
+                               : k == 0
+                                   ? exchangeForce(g, soil.volume, phi[i], water.volume, gradP[a])
+                                   : std::array<double, D>{};
+                for (int d = 0; d < D; ++d) force[d] += f[d] + b[d];
+                relax += water.volume * src.cd[a] * g.w;
+            }
+        }
+        for (int d = 0; d < D; ++d) acc[i][d] += force[d] / m[i];
+        solidRelaxation_[i] = relax / rho[i];
+    }
+}
+
+/// The drag relaxes the water-soil slip at the rate lambda_a + lambda_i (per water particle,
+/// C_d sum_i V_i W_ia / rho_a; per soil particle, sum_a V_a C_d,a W_ia / rho_i): an explicit
+/// step is stable below 2 / lambda; dt <= dragNumber / lambda keeps it monotone at 1.
+template <int D> double TwoFluidMixture<D>::stableTimeStep(const CoupledState<D>&) const {
+    double lw = 0.0, ls = 0.0;
+    for (double l : fluidRelaxation_) lw = std::max(lw, l);
+    for (double l : solidRelaxation_) ls = std::max(ls, l);
+    const double lambda = lw + ls;
+    return lambda > 0 ? dragNumber_ / lambda : std::numeric_limits<double>::infinity();
+}
+
+template <int D>
+std::vector<std::string> TwoFluidMixture<D>::describe(const std::string& name) const {
+    std::vector<std::string> out;
+    out.push_back(fmt::format("  {}: two-fluid mixture, drag {}", name, drag_->describe()));
+    out.push_back(fmt::format(
+        "  {} terms: volume fraction phi_l (Eq. 23, Eq. 24{}), buoyancy {} (Eqs. 19-22), drag "
+        "(Eq. 4), drag time-step limit dragNumber {} / relaxation rate",
+        name,
+        reinitialiseEvery_ > 0 ? fmt::format(", reinitialised every {} steps", reinitialiseEvery_)
+                               : ", never reinitialised",
+        poreForce_ == PoreForce::relative   ? "relative to p' (Eq. 21)"
+        : poreForce_ == PoreForce::absolute ? "absolute (naive -phi grad p, Eq. 19 with p' = 0)"
+                                            : "exchange of the water's pressure force",
+        dragNumber_));
+    return out;
+}
+
+template class TwoFluidMixture<2>;
+template class TwoFluidMixture<3>;
+
+TFSPH_REGISTER_DIM(Interaction, TwoFluidMixture, "twoFluidMixture",
+                   "water-soil two-fluid mixture: phi_l, buoyancy, Darcy drag (Eqs. 4, 18-24)")
+
+} // namespace tfsph

@@ -1,0 +1,243 @@
+// The two-fluid water-soil mixture (seed paper Eqs. 4, 18-24; TwoFluidMixture).
+//
+// Saturated soil at rest under water (issue 10, validation 1): a soil layer of Table 1 (rho~_s
+// 2700 kg/m^3, phi_s0 0.6, k 1e-3 m/s) under a water column, periodic sides, on a free-slip
+// floor, started hydrostatic and geostatic (submerged weight) and run 0.2 s undamped.
+// Reference: the pore pressure p = rho_w g (H_w - y) at every water particle, the soil's
+// effective vertical stress sigma'_yy = -phi_s (rho~_s - rho_w) g (H_s - y) at every soil
+// particle. Metric and tolerance: max |p - ref| <= 2 % of rho_w g H_w; max |sigma'_yy - ref|
+// <= 2 % of its value at the floor; max speed < 1 % of sqrt(g H_w).
+//
+// Momentum audit (validation 5): a closed (periodic), gravity-free box of water with a soil
+// patch, both with random velocities: with the exchange form of the pore-pressure force the
+// total momentum of water plus soil after 300 steps equals the initial one to round-off (1e-6 of
+// sum m |v|; a missing reaction of the pressure share or the drag changes it by order 1e-2);
+// with the paper's relative form it drifts by its discretisation error, below 1e-2.
+//
+// Drag stability (regression): at k = 1e-6 m/s the drag relaxes the slip in 1e-7 s; with the
+// drag time-step limit (dragNumber 1) the column stays at rest, past it (dragNumber 8, an
+// explicit step 8 times the relaxation time) it blows up.
+
+#include "core/Error.h"
+#include "io/Case.h"
+#include "solvers/Scene.h"
+#include "solvers/materials/ElastoPlastic.h"
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+
+#include <cmath>
+#include <random>
+
+using namespace tfsph;
+
+namespace {
+
+constexpr double kG = 9.81, kRhoW = 1000.0, kRhoS = 2700.0, kPhi = 0.6;
+constexpr double kHs = 0.1, kHw = 0.2, kDx = 0.005, kWidth = 0.1;
+
+/// The saturated column; `drag` the drag dictionary, `schemes` extra keys of the mixture's
+/// schemes.
+std::string saturatedColumn(const std::string& name, const std::string& drag,
+                            const std::string& schemes, const std::string& form = "relative") {
+    const std::string dir = test::scratchDir(name);
+    test::writeFile(dir, "system/controlDict",
+                    "application: tfsphSolver\nendTime: 0.2\nwriteInterval: 0.2\n");
+    test::writeFile(dir, "system/sphSchemes",
+                    fmt::format("interactions:\n  mixture: {{{}}}\n", schemes));
+    test::writeFile(
+        dir, "constant/phaseProperties",
+        fmt::format("gravity: [0, -9.81]\nphases:\n"
+                    "  water:\n    material: weaklyCompressible\n    rho0: {}\n    c0: 20\n"
+                    "  soil:\n    material: elastoPlastic\n    rho0: {}\n    phi0: {}\n"
+                    "    law: {{type: DruckerPragerNonAssociated, E: 1.0e7, nu: 0.3, "
+                    "frictionAngle: 20}}\n"
+                    "interactions:\n  mixture:\n    type: twoFluidMixture\n"
+                    "    phases: [water, soil]\n    drag: {}\n    porePressure: {}\n",
+                    kRhoW, kPhi * kRhoS, kPhi, drag, form));
+    test::writeFile(
+        dir, "constant/geometry",
+        fmt::format("dimension: 2\nparticleSpacing: {}\ndomain: {{min: [0, -0.05], max: [{}, "
+                    "0.3]}}\nblocks:\n"
+                    "  - {{name: water, phase: water, shape: box, min: [0, 0], max: [{}, {}]}}\n"
+                    "  - {{name: bed, phase: soil, shape: box, min: [0, 0], max: [{}, {}], "
+                    "geostatic: {{K0: 0.658}}}}\n"
+                    "walls:\n  - {{name: floor, shape: box, min: [0, -0.05], max: [{}, 0]}}\n",
+                    kDx, kWidth, kWidth, kHw, kWidth, kHs, kWidth));
+    test::writeFile(dir, "constant/boundaryConditions",
+                    "periodic: [x]\nfloor: {type: dynamic, noSlip: false}\n");
+    return dir;
+}
+
+struct AtRestErrors {
+    double pressure, stress, speed;
+};
+
+AtRestErrors atRestErrors(const Scene<2>& s) {
+    AtRestErrors e{0, 0, 0};
+    const auto& water = s.phase(0);
+    for (std::size_t a = 0; a < water.size(); ++a) {
+        const double ref = kRhoW * kG * (kHw - water.position()[a][1]);
+        e.pressure = std::max(e.pressure, std::abs(water.scalar("pressure")[a] - ref));
+        e.speed = std::max(e.speed, water.vector("velocity")[a].norm());
+    }
+    const auto& soil = s.phase(1);
+    for (std::size_t i = 0; i < soil.size(); ++i) {
+        const double ref = -kPhi * (kRhoS - kRhoW) * kG * (kHs - soil.position()[i][1]);
+        e.stress = std::max(e.stress, std::abs(soilStress<2>(soil, i)(1, 1) - ref));
+        e.speed = std::max(e.speed, soil.vector("velocity")[i].norm());
+    }
+    return e;
+}
+
+void runTo(Scene<2>& s, double end) {
+    double t = s.time();
+    while (t < end) t += s.advance(end - t);
+}
+
+void checkSaturatedAtRest(const std::string& form) {
+    Case c(saturatedColumn("saturatedAtRest_" + form,
+                           "{type: Darcy, hydraulicConductivity: 1.0e-3}", "", form));
+    Scene<2> s(c);
+    // phi_l in the bed is 1 - phi_s0 by Eq. 23 (away from its surface).
+    const auto& water = s.phase(0);
+    for (std::size_t a = 0; a < water.size(); ++a) {
+        const double y = water.position()[a][1];
+        if (y < kHs - 0.02) {
+            EXPECT_NEAR(water.scalar("liquidFraction")[a], 1.0 - kPhi, 0.01) << "y " << y;
+        }
+    }
+    runTo(s, 0.2);
+    const AtRestErrors e = atRestErrors(s);
+    const double pScale = kRhoW * kG * kHw, sScale = kPhi * (kRhoS - kRhoW) * kG * kHs;
+    std::printf("saturated column at rest (porePressure %s) after 0.2 s: max |p - rho_w g (H_w - "
+                "y)| %.2f %% of rho_w g H_w, max |sigma'_yy - ref| %.2f %% of the buoyant weight "
+                "at the floor, max speed %.3g m/s (%.3f %% of sqrt(g H_w))\n",
+                form.c_str(), 100 * e.pressure / pScale, 100 * e.stress / sScale, e.speed,
+                100 * e.speed / std::sqrt(kG * kHw));
+    EXPECT_LE(e.pressure, 0.02 * pScale);
+    EXPECT_LE(e.stress, 0.02 * sScale);
+    EXPECT_LT(e.speed, 0.01 * std::sqrt(kG * kHw));
+}
+
+TEST(Mixture, SaturatedSoilAtRest) {
+    checkSaturatedAtRest("relative");
+}
+TEST(Mixture, SaturatedSoilAtRestExchangeForm) {
+    checkSaturatedAtRest("exchange");
+}
+
+/// Total momentum of water plus soil, and sum m |v| (the scale of its round-off).
+std::pair<Vec<2>, double> momentum(const Scene<2>& s) {
+    Vec<2> p = Vec<2>::Zero();
+    double scale = 0;
+    for (std::size_t k = 0; k < 2; ++k) {
+        const auto& set = s.phase(k);
+        for (std::size_t i = 0; i < set.size(); ++i) {
+            p += set.scalar("mass")[i] * set.vector("velocity")[i];
+            scale += set.scalar("mass")[i] * set.vector("velocity")[i].norm();
+        }
+    }
+    return {p, scale};
+}
+
+/// A closed (periodic), gravity-free box of water with a soil patch, both with random velocities,
+/// the pore-pressure force in `form`; returns |P - P0| / sum m |v| after 300 steps and checks
+/// that the coupling did move momentum between the phases.
+double momentumDrift(const std::string& form) {
+    const std::string dir = test::scratchDir("mixtureMomentum_" + form);
+    test::writeFile(dir, "system/controlDict",
+                    "application: tfsphSolver\nendTime: 1\nwriteInterval: 1\n");
+    test::writeFile(dir, "system/sphSchemes",
+                    "phases:\n  soil:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
+    test::writeFile(dir, "constant/phaseProperties",
+                    fmt::format("gravity: [0, 0]\nphases:\n"
+                                "  water:\n    material: weaklyCompressible\n    rho0: 1000\n"
+                                "    c0: 20\n"
+                                "  soil:\n    material: elastoPlastic\n    rho0: 1620\n"
+                                "    phi0: 0.6\n    law: {{type: DruckerPragerNonAssociated, E: "
+                                "1.0e6, nu: 0.3, frictionAngle: 20}}\n"
+                                "interactions:\n  mixture: {{type: twoFluidMixture, phases: "
+                                "[water, soil], porePressure: {}, drag: {{type: Darcy, "
+                                "hydraulicConductivity: 1.0e-2}}}}\n",
+                                form));
+    test::writeFile(dir, "constant/geometry",
+                    "dimension: 2\nparticleSpacing: 0.01\ndomain: {min: [0, 0], max: [0.2, "
+                    "0.2]}\nblocks:\n"
+                    "  - {name: water, phase: water, shape: box, min: [0, 0], max: [0.2, 0.2]}\n"
+                    "  - {name: patch, phase: soil, shape: box, min: [0.05, 0.05], max: [0.15, "
+                    "0.12]}\n");
+    test::writeFile(dir, "constant/boundaryConditions", "periodic: [x, y]\n");
+    Case c(dir);
+    Scene<2> s(c);
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(-0.05, 0.05);
+    for (std::size_t k = 0; k < 2; ++k)
+        for (auto& v : s.phase(k).vector("velocity")) v = Vec<2>(u(gen), u(gen));
+    auto soilMomentum = [&] {
+        Vec<2> p = Vec<2>::Zero();
+        for (std::size_t i = 0; i < s.phase(1).size(); ++i)
+            p += s.phase(1).scalar("mass")[i] * s.phase(1).vector("velocity")[i];
+        return p;
+    };
+    const auto [p0, scale] = momentum(s);
+    const Vec<2> soil0 = soilMomentum();
+    for (int step = 0; step < 300; ++step) s.advance(1.0);
+    const double exchanged = (soilMomentum() - soil0).norm();
+    const double drift = (momentum(s).first - p0).norm();
+    std::printf(
+        "closed mixture, porePressure %s, 300 steps (%.3g s): |P - P0| = %.3g = %.3g of sum "
+        "m|v| = %.3g; the soil's own momentum changed by %.3g\n",
+        form.c_str(), s.time(), drift, drift / scale, scale, exchanged);
+    EXPECT_GT(exchanged, 1e-3 * scale) << "the coupling exchanged no momentum: the test is void";
+    return drift / scale;
+}
+
+TEST(Mixture, MomentumOfAClosedMixtureIsConservedByTheExchangeForm) {
+    EXPECT_LE(momentumDrift("exchange"), 1e-6);
+}
+
+// The paper's forms (Eq. 18 for the water, Eqs. 19-22 for the soil) are not each other's
+// reaction: the momentum drifts by their discretisation error (measured 1.6e-3 of sum m |v| in
+// 300 steps for the relative form); the bound says when that grows.
+TEST(Mixture, MomentumDriftOfThePapersFormIsSmall) {
+    EXPECT_LE(momentumDrift("relative"), 1e-2);
+}
+
+double maxSpeedAfter(Scene<2>& s, int steps) {
+    for (int k = 0; k < steps; ++k) s.advance(1.0);
+    return atRestErrors(s).speed;
+}
+
+TEST(Mixture, DragTimeStepLimitKeepsLowConductivityStable) {
+    const std::string drag = "{type: Darcy, hydraulicConductivity: 1.0e-6}";
+    Case limited(saturatedColumn("dragLimited", drag, "dragNumber: 1"));
+    Scene<2> s(limited);
+    const double dt = s.estimatedTimeStep();
+    const double stable = maxSpeedAfter(s, 300);
+    std::printf("k = 1e-6 m/s: estimated dt %.3g s; with dragNumber 1 max speed %.3g m/s after "
+                "300 steps\n",
+                dt, stable);
+    EXPECT_LT(dt, 1e-6) << "the drag limit did not bound the step";
+    EXPECT_LT(stable, 1e-3);
+    Case past(saturatedColumn("dragPastLimit", drag, "dragNumber: 8"));
+    Scene<2> u(past);
+    double unstable = 0;
+    try {
+        unstable = maxSpeedAfter(u, 300);
+    } catch (const RunError&) {
+        unstable = std::numeric_limits<double>::infinity();
+    }
+    std::printf("dragNumber 8: max speed %.3g m/s after 300 steps (or the run stopped)\n",
+                unstable);
+    EXPECT_GT(unstable, 1.0);
+}
+
+TEST(Mixture, HighConductivityStaysAtRest) {
+    Case c(saturatedColumn("dragHighK", "{type: Darcy, hydraulicConductivity: 1.0e-2}", ""));
+    Scene<2> s(c);
+    EXPECT_LT(maxSpeedAfter(s, 300), 1e-3);
+}
+
+} // namespace
