@@ -21,7 +21,8 @@ tfsph_test(tfsphValidationTests validation ${VALIDATION_SOURCES})
 file(GLOB REGRESSION_SOURCES CONFIGURE_DEPENDS regression/*.cpp)
 tfsph_test(tfsphRegressionTests regression ${REGRESSION_SOURCES})
 
-foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCollapse2D cohesiveCut2D)
+foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCollapse2D cohesiveCut2D
+        saturatedColumn2D)
   add_test(NAME tutorialSmoke.${tutorial}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialSmoke.sh
             $<TARGET_FILE:tfsphSolver> $<TARGET_FILE:tfsphCheckCase>
@@ -42,7 +43,7 @@ add_test(NAME tutorialCopy.install
 set_tests_properties(tutorialCopy.install PROPERTIES LABELS regression
   FIXTURES_SETUP tutorialCopyPrefix)
 foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCollapse2D
-        cohesiveCut2D pluginEOS)
+        cohesiveCut2D saturatedColumn2D pluginEOS)
   add_test(NAME tutorialCopy.${tutorial}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialCopy.sh run
             ${TFSPH_TEST_SCRATCH}/tutorialCopy/prefix ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
@@ -55,7 +56,7 @@ endforeach()
 # sets TFSPH_PARAVIEW=1: without it these tests report themselves skipped). The first run makes
 # the cached Debian root with ParaView (debootstrap, several minutes; tests/paraview).
 set(TFSPH_PARAVIEW_TUTORIALS damBreak2D damBreak3D hydrostaticTank2D poiseuille2D
-    granularCollapse2D cohesiveCut2D pluginEOS)
+    granularCollapse2D cohesiveCut2D saturatedColumn2D pluginEOS)
 add_test(NAME paraview.binary
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewTest.sh $<TARGET_FILE:tfsphSolver>
           ${PROJECT_SOURCE_DIR} ${TFSPH_TEST_SCRATCH}/paraview/binary binary readable
