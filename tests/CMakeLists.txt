@@ -34,6 +34,11 @@ add_test(NAME pluginFromInstalledPackage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/pluginInstall.sh
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/tutorials/pluginEOS ${TFSPH_TEST_SCRATCH}/plugin)
 set_tests_properties(pluginFromInstalledPackage PROPERTIES LABELS regression TIMEOUT 600)
+add_test(NAME pluginDragFromInstalledPackage
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/pluginDragInstall.sh
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/tutorials/pluginDrag
+          ${TFSPH_TEST_SCRATCH}/pluginDrag)
+set_tests_properties(pluginDragFromInstalledPackage PROPERTIES LABELS regression TIMEOUT 600)
 
 # Every tutorial copied out of the tree runs its own Allrun with only the installed package on
 # the paths (tutorialCopy.install installs the build tree once for all of them).
@@ -43,7 +48,7 @@ add_test(NAME tutorialCopy.install
 set_tests_properties(tutorialCopy.install PROPERTIES LABELS regression
   FIXTURES_SETUP tutorialCopyPrefix)
 foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCollapse2D
-        cohesiveCut2D saturatedColumn2D pluginEOS)
+        cohesiveCut2D saturatedColumn2D pluginEOS pluginDrag)
   add_test(NAME tutorialCopy.${tutorial}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialCopy.sh run
             ${TFSPH_TEST_SCRATCH}/tutorialCopy/prefix ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}

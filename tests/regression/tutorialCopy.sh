@@ -62,6 +62,10 @@ case $mode in
             pluginEOS)
                 grep -q "Loaded plugin morrisEOS" "$case/log.tfsphSolver" || fail "plugin not loaded"
                 ;;
+            pluginDrag)
+                grep -q "Loaded plugin kozenyCarmanDrag" "$case/log.tfsphSolver" ||
+                    fail "plugin not loaded"
+                ;;
             *)
                 grep -Eq "PASS|FAIL" "$case/log.plot" || fail "no verdict in log.plot"
                 ls "$case"/postProcessing/*.png > /dev/null 2>&1 || fail "no plot in postProcessing/"
