@@ -120,4 +120,13 @@ inline void writeFile(const std::string& caseDir, const std::string& file,
     std::ofstream(p) << text;
 }
 
+/// tutorials/saturatedColumn2D at dx = 0.01 m with its soil a column 0.08 m wide at the left
+/// wall, which collapses under water (the mixture's particles move, lists are rebuilt).
+inline std::string submergedColumn(const std::string& name) {
+    std::string dir = copyTutorial("saturatedColumn2D", name);
+    setKey(dir, "constant/geometry", "particleSpacing", "0.01");
+    setKey(dir, "constant/geometry", "blocks[1].max", "[0.08, 0.1]");
+    return dir;
+}
+
 } // namespace tfsph::test

@@ -2,6 +2,8 @@
 // Boundary conditions of wall particle sets (constant/boundaryConditions, one entry per wall
 // set named in constant/geometry).
 
+#include <vector>
+
 namespace tfsph {
 
 class Dictionary;
@@ -10,6 +12,9 @@ class Dictionary;
 struct WallInteraction {
     bool clampDensity = true; ///< wall density never below rho0 (no suction at the wall)
     bool noSlip = true;       ///< laminar viscosity sees the wall velocity (no-slip)
+    /// Per phase of the scene (by index): whether the wall set acts on it (its `phases` key,
+    /// all by default; a screen holds the soil and lets the water through).
+    std::vector<bool> actsOn;
 };
 
 class BoundaryCondition {

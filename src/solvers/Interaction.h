@@ -18,8 +18,9 @@ template <int D> struct CoupledState {
     ParticleSet<D>& fluid; ///< the first phase of the interaction (water)
     ParticleSet<D>& solid; ///< the second phase (soil)
     std::vector<ParticleSet<D>>& walls;
+    const std::vector<WallInteraction>& wallInteraction; ///< with the phases each acts on
     const NeighbourLists<D>& lists;
-    std::size_t fluidSet, solidSet; ///< the phases' sets in `lists`
+    std::size_t fluidSet, solidSet; ///< the phases' sets in `lists` (and their phase indices)
     std::size_t firstWall;          ///< wall set w is set firstWall + w of `lists`
     PhaseTimes& times;
 };
@@ -52,6 +53,9 @@ public:
     virtual double estimatedTimeStep() const = 0;
     /// Lines of the scene report for interaction `name`: its models and terms.
     virtual std::vector<std::string> describe(const std::string& name) const = 0;
+    /// State outside the particle fields that outlives a step, as records under `prefix`.
+    virtual void saveState(CheckpointWriter&, const std::string&) const {}
+    virtual void loadState(CheckpointReader&, const std::string&) {}
 };
 
 } // namespace tfsph

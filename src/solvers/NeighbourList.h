@@ -46,6 +46,12 @@ public:
         }
     }
 
+    /// `n` query points without neighbours: the list of a pair of sets that do not interact.
+    void clear(std::size_t n) {
+        count_.assign(n + 1, 0);
+        j_.clear();
+    }
+
     const std::uint32_t* begin(std::size_t i) const {
         return j_.data() + count_[i];
     }

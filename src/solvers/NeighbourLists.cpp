@@ -20,7 +20,8 @@ Grid<D> NeighbourLists<D>::cellGrid(const Vec<D>& lo, const Vec<D>& hi, double s
 template <int D>
 void NeighbourLists<D>::attach(const Grid<D>& grid, double support,
                                const std::vector<ParticleSet<D>*>& moving,
-                               const std::vector<ParticleSet<D>*>& fixed, bool selfPairs) {
+                               const std::vector<ParticleSet<D>*>& fixed, bool selfPairs,
+                               const std::vector<std::pair<std::size_t, std::size_t>>& uncoupled) {
     grid_ = &grid;
     support_ = support;
     selfPairs_ = selfPairs;
@@ -34,6 +35,11 @@ void NeighbourLists<D>::attach(const Grid<D>& grid, double support,
     sets_.insert(sets_.end(), fixed.begin(), fixed.end());
     cells_.assign(sets_.size(), CellList<D>());
     lists_.assign(sets_.size() * sets_.size(), NeighbourList());
+    uncoupled_.assign(sets_.size() * sets_.size(), 0);
+    for (const auto& [a, w] : uncoupled) {
+        uncoupled_[a * sets_.size() + w] = 1;
+        uncoupled_[w * sets_.size() + a] = 1;
+    }
     for (std::size_t k = moving_; k < sets_.size(); ++k) cells_[k].build(grid, *sets_[k]);
     invalidate();
 }
@@ -72,11 +78,14 @@ template <int D> void NeighbourLists<D>::build() {
     for (std::size_t a = 0; a < sets_.size(); ++a) {
         const auto& xa = sets_[a]->position();
         auto at = [&](std::size_t i) -> const Vec<D>& { return xa[i]; };
-        for (std::size_t b = 0; b < sets_.size(); ++b)
-            if (kept(a, b))
-                lists_[a * sets_.size() + b].template build<D>(xa.size(), at, cells_[b],
-                                                               sets_[b]->position().data(), r2,
-                                                               a == b && !selfPairs_);
+        for (std::size_t b = 0; b < sets_.size(); ++b) {
+            auto& list = lists_[a * sets_.size() + b];
+            if (kept(a, b) && !coupled(a, b))
+                list.clear(xa.size());
+            else if (kept(a, b))
+                list.template build<D>(xa.size(), at, cells_[b], sets_[b]->position().data(), r2,
+                                       a == b && !selfPairs_);
+        }
     }
     ++builds_;
 }

@@ -41,8 +41,11 @@ public:
     /// fixed[k - moving.size()]), sorts the fixed ones by cell and marks the lists stale. The
     /// sets must outlive this object, keep their addresses and lie in `grid` (from cellGrid).
     /// `selfPairs`: a particle is a neighbour of itself (r = 0) in its own set's list.
+    /// `uncoupled`: pairs (phase a, wall set w) that do not interact (a wall set for some phases
+    /// only): both of their lists stay empty.
     void attach(const Grid<D>& grid, double support, const std::vector<ParticleSet<D>*>& moving,
-                const std::vector<ParticleSet<D>*>& fixed, bool selfPairs);
+                const std::vector<ParticleSet<D>*>& fixed, bool selfPairs,
+                const std::vector<std::pair<std::size_t, std::size_t>>& uncoupled = {});
 
     /// Rebuilds every list (sorting the moving sets by cell) when stale(); true when it did.
     bool update();
@@ -70,6 +73,9 @@ public:
 
 private:
     bool kept(std::size_t dst, std::size_t src) const { return dst < moving_ || src < moving_; }
+    bool coupled(std::size_t dst, std::size_t src) const {
+        return !uncoupled_[dst * sets_.size() + src];
+    }
     void build();
 
     const Grid<D>* grid_ = nullptr;
@@ -79,6 +85,7 @@ private:
     std::vector<ParticleSet<D>*> sets_;
     std::vector<CellList<D>> cells_;
     std::vector<NeighbourList> lists_;          ///< dst * sets() + src
+    std::vector<char> uncoupled_;               ///< dst * sets() + src: kept empty
     std::vector<std::vector<Vec<D>>> xAtBuild_; ///< per moving set; empty: never built
     long builds_ = 0;
 };

@@ -66,6 +66,7 @@ template <int D> CoupledState<D> Scene<D>::coupled(std::size_t k) const {
     return {self.phases_[in.fluid].set,
             self.phases_[in.solid].set,
             self.walls_,
+            wallInteraction_,
             lists_,
             in.fluid,
             in.solid,
@@ -98,14 +99,21 @@ template <int D> void Scene<D>::buildParticles(const Case& c) {
     for (auto& p : phases_) p.material->start(p.set, walls_);
     checkParticles();
     std::vector<ParticleSet<D>*> moving, fixed;
-    for (auto& p : phases_) {
-        checkOverlap<D>(grid_, p.set, walls_, dx_);
-        moving.push_back(&p.set);
+    std::vector<std::pair<std::size_t, std::size_t>> uncoupled;
+    for (std::size_t k = 0; k < phases_.size(); ++k) {
+        std::vector<ParticleSet<D>> actingWalls;
+        for (std::size_t w = 0; w < walls_.size(); ++w)
+            if (wallInteraction_[w].actsOn[k])
+                actingWalls.push_back(walls_[w]);
+            else
+                uncoupled.emplace_back(k, phases_.size() + w);
+        checkOverlap<D>(grid_, phases_[k].set, actingWalls, dx_);
+        moving.push_back(&phases_[k].set);
     }
     for (auto& w : walls_) fixed.push_back(&w);
     // No self pairs: every sum of a particle runs over its neighbours (a self pair would add
     // exactly zero to each, at the cost of a pair).
-    lists_.attach(grid_, kernel_.supportRadius(), moving, fixed, false);
+    lists_.attach(grid_, kernel_.supportRadius(), moving, fixed, false, uncoupled);
     startInteractions();
 }
 
@@ -358,6 +366,14 @@ template <int D> std::size_t Scene<D>::particleCount() const {
     return n;
 }
 
+/// ", on soil" for a wall set that acts on some phases only; "" for one that acts on all.
+template <int D> std::string Scene<D>::actsOnList(const WallInteraction& wall) const {
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < phases_.size(); ++k)
+        if (wall.actsOn[k]) names.push_back(phases_[k].name);
+    return names.size() == phases_.size() ? "" : fmt::format(", on {}", fmt::join(names, ", "));
+}
+
 template <int D> std::vector<BlockCount> Scene<D>::blocks() const {
     std::vector<BlockCount> out;
     for (const auto& p : phases_) {
@@ -368,7 +384,8 @@ template <int D> std::vector<BlockCount> Scene<D>::blocks() const {
     for (std::size_t w = 0; w < walls_.size(); ++w)
         out.push_back({walls_[w].name(),
                        "wall (" + wallBcNames_[w] +
-                           (wallInteraction_[w].noSlip ? ", no-slip" : ", free-slip") + ")",
+                           (wallInteraction_[w].noSlip ? ", no-slip" : ", free-slip") +
+                           actsOnList(wallInteraction_[w]) + ")",
                        walls_[w].size()});
     return out;
 }
@@ -416,6 +433,7 @@ template <int D> void Scene<D>::saveState(CheckpointWriter& out) const {
     schemes_.integrator->saveState(out);
     lists_.save(out, "Scene.neighbourLists");
     for (const auto& p : phases_) p.material->saveState(out, "Scene." + p.name);
+    for (const auto& in : interactions_) in.model->saveState(out, "Scene." + in.name);
 }
 
 template <int D> void Scene<D>::loadState(CheckpointReader& in) {
@@ -429,6 +447,7 @@ template <int D> void Scene<D>::loadState(CheckpointReader& in) {
     schemes_.integrator->loadState(in);
     lists_.load(in, "Scene.neighbourLists");
     for (auto& p : phases_) p.material->loadState(in, "Scene." + p.name);
+    for (auto& i : interactions_) i.model->loadState(in, "Scene." + i.name);
 }
 
 template <int D> std::string Scene<D>::timeStepLimit() const {

@@ -79,6 +79,7 @@ private:
     void startInteractions();
     CoupledState<D> coupled(std::size_t k) const;
     std::vector<std::string> phaseNames() const;
+    std::string actsOnList(const WallInteraction& wall) const;
     void buildParticles(const Case& c);
     void buildBlocks(const Dictionary& geometry, const ShapeContext& ctx);
     void buildWalls(const Dictionary& geometry, const Dictionary& bcs, const ShapeContext& ctx);

@@ -61,10 +61,30 @@ void checkInsideDomain(const Grid<D>& grid, const Dictionary& block, const std::
                                        name, fmt::join(x.data(), x.data() + D, ", ")));
 }
 
+namespace {
+/// The `phases` a wall set acts on (constant/boundaryConditions <wall>.phases; absent: all), by
+/// the index of each phase of the scene.
+std::vector<bool> wallPhases(const Dictionary& bc, const std::vector<std::string>& phases) {
+    if (!bc.has("phases")) return std::vector<bool>(phases.size(), true);
+    std::vector<bool> out(phases.size(), false);
+    for (const auto& name : bc.get<std::vector<std::string>>("phases")) {
+        const auto it = std::find(phases.begin(), phases.end(), name);
+        if (it == phases.end())
+            bc.fail("phases", fmt::format("no phase is named '{}'; phases of this case: {}", name,
+                                          fmt::join(phases, ", ")));
+        out[static_cast<std::size_t>(it - phases.begin())] = true;
+    }
+    if (std::find(out.begin(), out.end(), true) == out.end())
+        bc.fail("phases", "a wall set acts on at least one phase");
+    return out;
+}
+} // namespace
+
 template <int D>
 WallSets<D> buildWallSets(const Dictionary& geometry, const Dictionary& bcs,
                           const ShapeContext& ctx, const Grid<D>& grid,
-                          const std::vector<std::string>& reserved, Index& nextId) {
+                          const std::vector<std::string>& phases, Index& nextId) {
+    const std::vector<std::string>& reserved = phases;
     WallSets<D> out;
     for (const auto& w : geometry.list("walls")) {
         auto name = w.get<std::string>("name");
@@ -87,8 +107,10 @@ WallSets<D> buildWallSets(const Dictionary& geometry, const Dictionary& bcs,
                 name,
                 fmt::format("wall set '{}' (constant/geometry) has no boundary condition", name));
         Dictionary bc = bcs.sub(name);
-        out.interaction.push_back(
-            Registry<BoundaryCondition>::instance().create(bc)->interaction());
+        WallInteraction interaction =
+            Registry<BoundaryCondition>::instance().create(bc)->interaction();
+        interaction.actsOn = wallPhases(bc, phases);
+        out.interaction.push_back(interaction);
         out.bcNames.push_back(bc.get<std::string>("type"));
     }
     return out;

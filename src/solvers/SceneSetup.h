@@ -54,12 +54,12 @@ template <int D> struct WallSets {
     std::vector<std::string> bcNames;
 };
 
-/// Generates every entry of constant/geometry's `walls` with its boundary condition; a set may
-/// not take a name of `reserved` (the phases). Ids continue from `nextId`.
+/// Generates every entry of constant/geometry's `walls` with its boundary condition and the
+/// phases it acts on; a set may not take the name of a phase. Ids continue from `nextId`.
 template <int D>
 WallSets<D> buildWallSets(const Dictionary& geometry, const Dictionary& bcs,
                           const ShapeContext& ctx, const Grid<D>& grid,
-                          const std::vector<std::string>& reserved, Index& nextId);
+                          const std::vector<std::string>& phases, Index& nextId);
 
 /// An InputError when a particle of `phase` lies closer than dx/2 to a particle of a wall set.
 template <int D>

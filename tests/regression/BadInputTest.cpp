@@ -146,6 +146,9 @@ std::vector<BrokenCase> corpus() {
                  "{mixture: {type: twoFluidMixture, phases: [water, soil]}}");
          },
          {"constant/phaseProperties:", "interactions.mixture", "phase 'soil'", "phi0"}},
+        {"wallForAnUnknownPhase",
+         [](auto d) { set(d, "constant/boundaryConditions", "walls.phases", "[oil]"); },
+         {"constant/boundaryConditions:", "walls.phases", "no phase is named 'oil'", "water"}},
         {"schemesOfAnUnknownInteraction",
          [](auto d) { set(d, "system/sphSchemes", "interactions", "{mix: {dragNumber: 1}}"); },
          {"system/sphSchemes:", "interactions.mix", "no interaction", "none"}},

@@ -69,6 +69,10 @@ TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsSoil2D) {
     expectOneChecksum(test::soilColumn("checksumSoil2D", 2), 100);
 }
 
+TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsMixture2D) {
+    expectOneChecksum(test::submergedColumn("checksumMixture2D"), 100);
+}
+
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical2D) {
     auto dir = test::copyTutorial("damBreak2D", "determinism2D");
     test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");

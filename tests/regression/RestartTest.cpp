@@ -84,6 +84,12 @@ TEST(Restart, ResumedSoilSceneIsBitwiseIdentical3DVerlet) {
     expectSameAfterRestart(test::soilColumn("restartSoil3D", 3), 11, 25);
 }
 
+// The water-soil mixture: phi_l, its reinitialisation every 40 steps (the step counter is scene
+// state: 23 is not a multiple of 40) and the mixture's grain density continue bit for bit.
+TEST(Restart, ResumedMixtureSceneIsBitwiseIdentical2D) {
+    expectSameAfterRestart(test::submergedColumn("restartMixture2D"), 23, 60);
+}
+
 /// The time loop: maxSteps `split`, then `-restart latest` to `total`, against one run to
 /// `total` in another directory: same state, same .pvd, same last .vtp files.
 TEST(Restart, ResumedTimeLoopWritesTheSameSeries) {

@@ -14,6 +14,24 @@
 // sum m |v|; a missing reaction of the pressure share or the drag changes it by order 1e-2);
 // with the paper's relative form it drifts by its discretisation error, below 1e-2.
 //
+// Darcy seepage (validation 2): a periodic column (L = 0.3 m) of water through a soil layer
+// (L_s = 0.1 m, Table 1) held by a screen that acts on the soil only; gravity drives the flow,
+// and periodicity makes the head loss across the layer rho_w g L: the Darcy flux must reach
+// k i with i = L / L_s. Metric: the mean phi_l v_y of the water inside the layer, averaged over
+// 0.3-0.6 s, against -k i, for k = 1e-2 and 5e-3 m/s; tolerance 3 %, steady (the two halves of
+// the average within 2 % of k i), the soil held (in 0.3 s it moves less than 1 % of the water
+// through it). The water's
+// compressibility stores flux for R C = (rho_w g L_s / k) (L / (rho_w c0^2)) = 0.07 s and
+// 0.15 s before the flow is steady (c0 = 20 m/s; at k = 1e-3 m/s it would be 0.74 s; a stiffer
+// c0 turns the kernel's lattice error in Eq. 23 into pressure, c0^2 rho~ dphi / phi).
+//
+// Submerged granular collapse, dense against loose (validation 4; Rondon, Pouliquen &
+// Aussillous 2011, reproduced with this model by Wang et al. 2017a): a 5 cm column under water,
+// phi_s0 = 0.55 (loose) and 0.60 (dense), phi_eq = 0.58, 0.2 s at dx = 5 mm. The dense column
+// must run out at most 0.6 times as far, more slowly, with a negative mean excess pore pressure
+// under it (it dilates and sucks water in) and a positive one under the loose column (it
+// compacts and expels water).
+//
 // Drag stability (regression): at k = 1e-6 m/s the drag relaxes the slip in 1e-7 s; with the
 // drag time-step limit (dragNumber 1) the column stays at rest, past it (dragNumber 8, an
 // explicit step 8 times the relaxation time) it blows up.
@@ -203,6 +221,182 @@ TEST(Mixture, MomentumOfAClosedMixtureIsConservedByTheExchangeForm) {
 // 300 steps for the relative form); the bound says when that grows.
 TEST(Mixture, MomentumDriftOfThePapersFormIsSmall) {
     EXPECT_LE(momentumDrift("relative"), 1e-2);
+}
+
+/// A periodic column (x and y) of water, L = 0.3 m, through a soil layer L_s = 0.1 m held by a
+/// screen that acts on the soil alone: gravity drives the water down through it.
+std::string seepageColumn(const std::string& name, double k) {
+    const std::string dir = test::scratchDir(name);
+    test::writeFile(dir, "system/controlDict",
+                    "application: tfsphSolver\nendTime: 1\nwriteInterval: 1\n");
+    test::writeFile(dir, "system/sphSchemes",
+                    "phases:\n  water:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
+    test::writeFile(
+        dir, "constant/phaseProperties",
+        fmt::format("gravity: [0, -9.81]\nphases:\n"
+                    "  water:\n    material: weaklyCompressible\n    rho0: {}\n    c0: 20\n"
+                    "  soil:\n    material: elastoPlastic\n    rho0: {}\n    phi0: {}\n"
+                    "    dampingCoefficient: 200\n"
+                    "    law: {{type: linearElastic, E: 1.0e6, nu: 0.3}}\n"
+                    "interactions:\n  mixture:\n    type: twoFluidMixture\n"
+                    "    phases: [water, soil]\n"
+                    "    drag: {{type: Darcy, hydraulicConductivity: {}}}\n",
+                    kRhoW, kPhi * kRhoS, kPhi, k));
+    test::writeFile(dir, "constant/geometry",
+                    fmt::format("dimension: 2\nparticleSpacing: {}\ndomain: {{min: [0, 0], max: "
+                                "[0.05, 0.3]}}\nblocks:\n"
+                                "  - {{name: water, phase: water, shape: box, min: [0, 0], max: "
+                                "[0.05, 0.3], hydrostatic: false}}\n"
+                                "  - {{name: layer, phase: soil, shape: box, min: [0, 0.05], max: "
+                                "[0.05, 0.15]}}\n"
+                                "walls:\n  - {{name: screen, shape: box, min: [0, 0.03], max: "
+                                "[0.05, 0.05]}}\n",
+                                kDx));
+    test::writeFile(dir, "constant/boundaryConditions",
+                    "periodic: [x, y]\nscreen: {type: dynamic, noSlip: false, phases: [soil]}\n");
+    return dir;
+}
+
+/// The Darcy flux q = phi_l (v_l - v_s) through the layer: the mean phi_l v_y of the water
+/// particles inside it (0.07 m < y < 0.13 m, 4 dx from its faces) [m/s].
+double layerFlux(const Scene<2>& s) {
+    const auto& water = s.phase(0);
+    double q = 0;
+    int n = 0;
+    for (std::size_t a = 0; a < water.size(); ++a) {
+        const double y = water.position()[a][1];
+        if (y < 0.07 || y > 0.13) continue;
+        q += water.scalar("liquidFraction")[a] * water.vector("velocity")[a][1];
+        ++n;
+    }
+    return q / n;
+}
+
+double meanSoilHeight(const Scene<2>& s) {
+    double y = 0;
+    for (const auto& x : s.phase(1).position()) y += x[1];
+    return y / static_cast<double>(s.phase(1).size());
+}
+
+void checkSeepage(double k) {
+    Case c(seepageColumn(fmt::format("seepage_{}", k), k));
+    Scene<2> s(c);
+    runTo(s, 0.3);
+    // The clear water sloshes about the mean flux (its compressibility against the layer's
+    // resistance); the layer's flux is the Darcy one: averaged over 0.3-0.6 s.
+    std::vector<double> q;
+    const double soil0 = meanSoilHeight(s);
+    for (int k = 1; k <= 30; ++k) {
+        runTo(s, 0.3 + 0.01 * k);
+        q.push_back(layerFlux(s));
+    }
+    const double soilMoved = std::abs(meanSoilHeight(s) - soil0);
+    auto mean = [&](std::size_t from, std::size_t to) {
+        double sum = 0;
+        for (std::size_t k = from; k < to; ++k) sum += q[k];
+        return sum / static_cast<double>(to - from);
+    };
+    const double all = mean(0, q.size()), first = mean(0, 15), second = mean(15, 30);
+    const double expected = -k * 0.3 / 0.1; // q = k i, i = L / L_s of the periodic column
+    const double waterMoved = std::abs(all) / (1.0 - kPhi) * 0.3;
+    std::printf("Darcy seepage, k = %g m/s: flux through the layer %.4g m/s (0.3-0.45 s %.4g, "
+                "0.45-0.6 s %.4g), k i = %.4g m/s (error %.2f %%); in 0.3 s the soil moved %.2g "
+                "m, the water in it %.2g m\n",
+                k, all, first, second, expected, 100 * (all / expected - 1), soilMoved, waterMoved);
+    EXPECT_NEAR(all, expected, 0.03 * std::abs(expected));
+    EXPECT_NEAR(first, second, 0.02 * std::abs(expected)) << "not steady";
+    EXPECT_LT(soilMoved, 0.01 * waterMoved) << "the screen does not hold the soil";
+}
+
+TEST(Mixture, DarcySeepageThroughAHeldSoilLayer) {
+    checkSeepage(1e-2);
+    checkSeepage(5e-3);
+}
+
+/// A soil column 0.05 m x 0.05 m at the left wall of a tank under 0.15 m of water (Table 1's
+/// grains, k = 1e-3 m/s, friction angle 20 deg, Pailha-Pouliquen dilatancy with phi_eq = 0.58),
+/// packed at `phi0`.
+std::string submergedCollapse(const std::string& name, double phi0) {
+    const std::string dir = test::scratchDir(name);
+    test::writeFile(dir, "system/controlDict",
+                    "application: tfsphSolver\nendTime: 1\nwriteInterval: 1\n");
+    test::writeFile(dir, "system/sphSchemes",
+                    "phases:\n  water:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n"
+                    "  soil:\n    artificialViscosity: {type: Monaghan, alpha: 0.1}\n");
+    test::writeFile(
+        dir, "constant/phaseProperties",
+        fmt::format("gravity: [0, -9.81]\nphases:\n"
+                    "  water:\n    material: weaklyCompressible\n    rho0: {}\n    c0: 20\n"
+                    "  soil:\n    material: elastoPlastic\n    rho0: {}\n    phi0: {}\n"
+                    "    law: {{type: DruckerPragerNonAssociated, E: 1.0e6, nu: 0.3, "
+                    "frictionAngle: 20}}\n"
+                    "    dilatancy: {{type: PailhaPouliquen, K3: 4.09, phiEq: 0.58}}\n"
+                    "interactions:\n  mixture:\n    type: twoFluidMixture\n"
+                    "    phases: [water, soil]\n"
+                    "    drag: {{type: Darcy, hydraulicConductivity: 1.0e-3}}\n",
+                    kRhoW, phi0 * kRhoS, phi0));
+    test::writeFile(dir, "constant/geometry",
+                    "dimension: 2\nparticleSpacing: 0.005\ndomain: {min: [-0.03, -0.03], max: "
+                    "[0.43, 0.2]}\nblocks:\n"
+                    "  - {name: water, phase: water, shape: box, min: [0, 0], max: [0.4, 0.15]}\n"
+                    "  - {name: column, phase: soil, shape: box, min: [0, 0], max: [0.05, 0.05], "
+                    "geostatic: {K0: 0.66}}\n"
+                    "walls:\n  - {name: tank, shape: tank, min: [0, 0], max: [0.4, 0.18], open: "
+                    "[yMax]}\n");
+    test::writeFile(dir, "constant/boundaryConditions", "tank: {type: dynamic}\n");
+    return dir;
+}
+
+struct Collapse {
+    double runout, maxSpeed, basalExcessPressure; ///< runout gain, its largest speed, mean p_e
+};
+
+/// 0.2 s of the collapse: the runout gain (the farthest soil particle beyond its start), the
+/// largest soil speed, and the mean over 0.02-0.2 s of the excess pore pressure p - rho_w g
+/// (H_w - y) at the water particles under the column (x < 0.05 m, y < 0.02 m).
+Collapse runCollapse(double phi0) {
+    Case c(submergedCollapse(fmt::format("submergedCollapse_{}", phi0), phi0));
+    Scene<2> s(c);
+    auto runout = [&] {
+        double x = 0;
+        for (const auto& p : s.phase(1).position()) x = std::max(x, p[0]);
+        return x;
+    };
+    const double start = runout();
+    Collapse out{0, 0, 0};
+    int samples = 0;
+    for (int k = 1; k <= 10; ++k) {
+        runTo(s, 0.02 * k);
+        const auto& water = s.phase(0);
+        double sum = 0;
+        int n = 0;
+        for (std::size_t a = 0; a < water.size(); ++a) {
+            const Vec<2>& x = water.position()[a];
+            if (x[0] > 0.05 || x[1] > 0.02) continue;
+            sum += water.scalar("pressure")[a] - kRhoW * kG * (0.15 - x[1]);
+            ++n;
+        }
+        out.basalExcessPressure += sum / n;
+        ++samples;
+        for (const auto& v : s.phase(1).vector("velocity"))
+            out.maxSpeed = std::max(out.maxSpeed, v.norm());
+    }
+    out.basalExcessPressure /= samples;
+    out.runout = runout() - start;
+    return out;
+}
+
+TEST(Mixture, SubmergedCollapseDenseAgainstLoose) {
+    const Collapse loose = runCollapse(0.55), dense = runCollapse(0.60);
+    std::printf("submerged collapse, 0.2 s: runout gain %.2f mm loose (phi0 0.55), %.2f mm dense "
+                "(0.60), ratio %.2f; largest speed %.3g and %.3g m/s; mean basal excess pore "
+                "pressure %+.0f and %+.0f Pa\n",
+                1e3 * loose.runout, 1e3 * dense.runout, dense.runout / loose.runout, loose.maxSpeed,
+                dense.maxSpeed, loose.basalExcessPressure, dense.basalExcessPressure);
+    EXPECT_LE(dense.runout, 0.6 * loose.runout);
+    EXPECT_LT(dense.maxSpeed, loose.maxSpeed);
+    EXPECT_LT(dense.basalExcessPressure, 0.0);
+    EXPECT_GT(loose.basalExcessPressure, 0.0);
 }
 
 double maxSpeedAfter(Scene<2>& s, int steps) {

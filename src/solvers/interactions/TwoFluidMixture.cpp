@@ -1,5 +1,6 @@
 #include "solvers/interactions/TwoFluidMixture.h"
 
+#include "core/Checkpoint.h"
 #include "core/Registry.h"
 #include "models/integrators/Integrator.h"
 #include "solvers/PeriodicImage.h"
@@ -129,6 +130,13 @@ template <int D> std::vector<FieldSpec> TwoFluidMixture<D>::wallFields() const {
             {kSolidFraction, FieldKind::scalar, "-", false, true, true}};
 }
 
+/// Whether wall set w stands for the mixture beyond it: it acts on both phases (a screen that
+/// holds the soil and lets the water through does not).
+template <int D> bool TwoFluidMixture<D>::mixtureWall(const CoupledState<D>& s, std::size_t w) {
+    const auto& on = s.wallInteraction[w].actsOn;
+    return on[s.fluidSet] && on[s.solidSet];
+}
+
 template <int D> template <class F> void TwoFluidMixture<D>::periodicOrNot(F&& f) const {
     bool periodic = false;
     for (int d = 0; d < D; ++d) periodic = periodic || scene_.grid->periodic(d);
@@ -148,23 +156,26 @@ auto TwoFluidMixture<D>::waterSources(const CoupledState<D>& s) const -> std::ve
     };
     std::vector<WaterSource> out{source(s.fluid, dragCoefficient_.data(), s.fluidSet)};
     for (std::size_t w = 0; w < s.walls.size(); ++w)
-        out.push_back(source(s.walls[w], wallDrag_[w].data(), s.firstWall + w));
+        if (mixtureWall(s, w))
+            out.push_back(source(s.walls[w], wallDrag_[w].data(), s.firstWall + w));
     return out;
 }
 
 template <int D>
 auto TwoFluidMixture<D>::soilSources(const CoupledState<D>& s) const -> std::vector<SoilSource> {
-    auto source = [&](const ParticleSet<D>& set, std::size_t listSet) {
+    auto source = [&](const ParticleSet<D>& set, const double* phi, std::size_t listSet) {
         return SoilSource{set.position().data(),
                           set.vector("velocity").data(),
                           set.scalar("mass").data(),
                           set.scalar("density").data(),
-                          set.scalar(kSolidFraction).data(),
+                          phi,
                           &s.lists(s.fluidSet, listSet)};
     };
-    std::vector<SoilSource> out{source(s.solid, s.solidSet)};
+    std::vector<SoilSource> out{source(s.solid, soilFraction_.data(), s.solidSet)};
     for (std::size_t w = 0; w < s.walls.size(); ++w)
-        out.push_back(source(s.walls[w], s.firstWall + w));
+        if (mixtureWall(s, w))
+            out.push_back(
+                source(s.walls[w], s.walls[w].scalar(kSolidFraction).data(), s.firstWall + w));
     return out;
 }
 
@@ -179,7 +190,7 @@ void TwoFluidMixture<D>::wallSolidFraction(CoupledState<D>& s, std::size_t w) co
     const auto& sx = s.solid.position();
     const auto& sm = s.solid.scalar("mass");
     const auto& srho = s.solid.scalar("density");
-    const auto& sphi = s.solid.scalar(kSolidFraction);
+    const auto& sphi = soilFraction_;
     const auto& fx = s.fluid.position();
     const auto& fm = s.fluid.scalar("mass");
     const auto& frho = s.fluid.scalar("density");
@@ -236,14 +247,21 @@ template <int D> void TwoFluidMixture<D>::updateLiquidFraction(CoupledState<D>& 
     });
 }
 
+/// phi_s = rho_i / rho~_s at each soil particle: its solid volume m_i / rho~_s is that of its
+/// grains, which are not compressed, so the soil's partial density alone sets it.
+template <int D> void TwoFluidMixture<D>::updateSoilFraction(const ParticleSet<D>& solid) const {
+    const auto& rho = solid.scalar("density");
+    soilFraction_.resize(rho.size());
+    for (std::size_t i = 0; i < rho.size(); ++i) soilFraction_[i] = rho[i] / grainDensity_;
+}
+
 /// phi_s at the walls, then phi_l by Eq. 23 at the water and 1 - phi_s at the walls; the
 /// water's density and mass, and the walls', become partial: phi_l times the intrinsic density
 /// of the materials' start.
 template <int D> void TwoFluidMixture<D>::start(CoupledState<D>& s) {
-    periodicOrNot([&](auto per) {
-        for (std::size_t w = 0; w < s.walls.size(); ++w)
-            wallSolidFraction<decltype(per)::value>(s, w);
-    });
+    // The soil material started every particle at rho0 and phi0: rho~_s = rho0 / phi0.
+    grainDensity_ = s.solid.scalar("density")[0] / s.solid.scalar(kSolidFraction)[0];
+    stateChanged(s);
     updateLiquidFraction(s);
     auto scale = [&](ParticleSet<D>& set) {
         auto& phi = set.scalar(kLiquidFraction);
@@ -260,6 +278,7 @@ template <int D> void TwoFluidMixture<D>::start(CoupledState<D>& s) {
         }
     };
     scale(s.fluid);
+    // A wall set outside the mixture (it acts on one phase) keeps phi_s = 0, phi_l = 1.
     for (auto& w : s.walls) {
         auto& phi = w.scalar(kLiquidFraction);
         const auto& phiS = w.scalar(kSolidFraction);
@@ -278,13 +297,15 @@ template <int D> void TwoFluidMixture<D>::start(CoupledState<D>& s) {
 
 template <int D> void TwoFluidMixture<D>::beforeStep(CoupledState<D>& s, long step) {
     if (reinitialiseEvery_ == 0 || step == 0 || step % reinitialiseEvery_ != 0) return;
+    updateSoilFraction(s.solid);
     updateLiquidFraction(s);
 }
 
 template <int D> void TwoFluidMixture<D>::stateChanged(CoupledState<D>& s) {
+    updateSoilFraction(s.solid);
     periodicOrNot([&](auto per) {
         for (std::size_t w = 0; w < s.walls.size(); ++w)
-            wallSolidFraction<decltype(per)::value>(s, w);
+            if (mixtureWall(s, w)) wallSolidFraction<decltype(per)::value>(s, w);
     });
 }
 
@@ -325,6 +346,7 @@ void TwoFluidMixture<D>::porePressure(CoupledState<D>& s) const {
 
 template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {
     ScopedPhase t(s.times, Phase::mixtureLoop);
+    updateSoilFraction(s.solid);
     dragCoefficients(s.fluid, dragCoefficient_);
     wallDrag_.resize(s.walls.size());
     for (std::size_t w = 0; w < s.walls.size(); ++w) dragCoefficients(s.walls[w], wallDrag_[w]);
@@ -396,7 +418,7 @@ template <int D> template <bool PER> void TwoFluidMixture<D>::solidRates(Coupled
     const auto& v = s.solid.vector("velocity");
     const auto& m = s.solid.scalar("mass");
     const auto& rho = s.solid.scalar("density");
-    const auto& phi = s.solid.scalar(kSolidFraction);
+    const auto& phi = soilFraction_;
     const auto& pp = s.solid.scalar(kPorePressure);
     auto& acc = s.solid.vector("acceleration");
     const auto sources = waterSources(s);
@@ -442,6 +464,16 @@ template <int D> double TwoFluidMixture<D>::stableTimeStep(const CoupledState<D>
     for (double l : solidRelaxation_) ls = std::max(ls, l);
     const double lambda = lw + ls;
     return lambda > 0 ? dragNumber_ / lambda : std::numeric_limits<double>::infinity();
+}
+
+// rho~_s is set at the start, which a resumed run does not repeat.
+template <int D>
+void TwoFluidMixture<D>::saveState(CheckpointWriter& out, const std::string& prefix) const {
+    out.scalar(prefix + ".grainDensity", grainDensity_);
+}
+template <int D>
+void TwoFluidMixture<D>::loadState(CheckpointReader& in, const std::string& prefix) {
+    grainDensity_ = in.scalar(prefix + ".grainDensity");
 }
 
 template <int D>

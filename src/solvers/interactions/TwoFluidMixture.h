@@ -18,6 +18,9 @@
 // there: for the soil they are water (their pressure, volume and drag), for the water soil of
 // the solid fraction phi_s,w extrapolated from the soil (the soil's solid volume over the
 // water's volume in the wall particle's kernel); the walls are fixed and take up the reaction.
+// The soil's phi_s here is rho_i / rho~_s (rho~_s = rho0 / phi0): its grains keep their volume,
+// so compressing the skeleton squeezes the pore water; the dilatancy closure's `solidFraction`
+// drives the angle psi only.
 
 #include "models/drag/DragLaw.h"
 #include "solvers/Interaction.h"
@@ -43,6 +46,8 @@ public:
     double stableTimeStep(const CoupledState<D>& s) const override;
     double estimatedTimeStep() const override { return estimatedTimeStep_; }
     std::vector<std::string> describe(const std::string& name) const override;
+    void saveState(CheckpointWriter& out, const std::string& prefix) const override;
+    void loadState(CheckpointReader& in, const std::string& prefix) override;
 
 private:
     /// A set whose particles the soil sees as water: the water phase, or a wall set.
@@ -62,11 +67,13 @@ private:
     template <bool PER> void wallSolidFraction(CoupledState<D>& s, std::size_t w) const;
     template <bool PER> void liquidFraction(const CoupledState<D>& s, double* out) const;
     void updateLiquidFraction(CoupledState<D>& s) const;
+    void updateSoilFraction(const ParticleSet<D>& solid) const;
     template <bool PER> void porePressure(CoupledState<D>& s) const;
     void dragCoefficients(const ParticleSet<D>& set, std::vector<double>& out) const;
     template <bool PER> void fluidRates(CoupledState<D>& s);
     template <bool PER> void solidRates(CoupledState<D>& s);
     template <class F> void periodicOrNot(F&& f) const;
+    static bool mixtureWall(const CoupledState<D>& s, std::size_t w);
 
     Dictionary properties_;
     std::unique_ptr<DragLaw> drag_;
@@ -82,6 +89,8 @@ private:
     std::vector<double> dragCoefficient_, fluidRelaxation_, solidRelaxation_;
     std::vector<std::vector<double>> wallDrag_;
     mutable std::vector<double> intrinsicDensity_;
+    mutable std::vector<double> soilFraction_; ///< phi_s = rho / rho~_s at the soil particles
+    double grainDensity_ = 0.0;                ///< rho~_s = rho0 / phi0 of the soil
 };
 
 } // namespace tfsph
