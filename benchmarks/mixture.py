@@ -43,8 +43,8 @@ def prepare(work, name, water_only):
         text = text[:text.index("  soil:")]  # the water phase alone, no interaction
         open(props, "w").write(text)
         geometry = os.path.join(d, "constant", "geometry")
-        open(geometry, "w").write("".join(
-            l for l in open(geometry) if "name: bed" not in l))
+        lines = open(geometry).readlines()
+        open(geometry, "w").write("".join(l for l in lines if "name: bed" not in l))
         schemes = os.path.join(d, "system", "sphSchemes")
         text = open(schemes).read()
         open(schemes, "w").write(text[:text.index("interactions:")])
