@@ -12,9 +12,10 @@
 namespace tfsph {
 
 namespace {
-constexpr const char* kLiquidFraction = "liquidFraction";     // phi_l
-constexpr const char* kSolidFraction = "solidFraction";       // phi_s, the soil's own field
-constexpr const char* kPorePressure = "porePressure";         // p', Eq. 20
+constexpr const char* kLiquidFraction = "liquidFraction"; // phi_l
+constexpr const char* kSolidFraction =
+    "solidFraction";                                  // the soil's closure phi_s; the walls' phi_s
+constexpr const char* kPorePressure = "porePressure"; // p', Eq. 20
 constexpr const char* kPressureGradient = "pressureGradient"; // the water's, from its material
 
 bool declares(const std::vector<FieldSpec>& fields, const std::string& name) {
@@ -70,6 +71,7 @@ std::array<double, D> buoyancyForce(const PairGeometry<D, PER>& g, const Mixture
     for (int d = 0; d < D; ++d) out[d] = b * g.e[d];
     return out;
 }
+
 /// The exchange form's share of the water's pressure force that soil particle i takes from
 /// water particle a [N]: -phi_i V_i V_a W_ia grad p_a on the soil, its opposite on the water.
 template <int D, bool PER>
