@@ -4,6 +4,10 @@
 #include "core/Registry.h"
 #include "models/integrators/Integrator.h"
 #include "solvers/PeriodicImage.h"
+#include "terms/mixture/DarcyDrag.h"
+#include "terms/mixture/PorePressureForce.h"
+#include "terms/mixture/PressureExchange.h"
+#include "terms/mixture/VolumeFractionRate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,65 +27,20 @@ bool declares(const std::vector<FieldSpec>& fields, const std::string& name) {
                        [&](const FieldSpec& f) { return f.name == name; });
 }
 
-/// One water-soil pair seen from the soil particle i: e = x_i - x_a of the nearest image, W and
-/// F (0 beyond the support). Both passes evaluate it with the soil first, so that the force each
-/// computes is the same number with the opposite sign.
-template <int D, bool PER> struct PairGeometry {
-    std::array<double, D> e;
-    double w, f;
-    PairGeometry(const PeriodicImage<D, PER>& image, const KernelTable& kernel, const Vec<D>& xSoil,
-                 const Vec<D>& xWater) {
-        double r2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-            e[d] = image.component(xSoil[d], xWater[d], d);
-            r2 += e[d] * e[d];
-        }
-        const double in = r2 < kernel.radius2() ? 1.0 : 0.0;
-        kernel.eval(r2 < kernel.radius2() ? r2 : 0.0, w, f);
-        w *= in;
-        f *= in;
-    }
+/// The mixture's terms, assembled from the case's pore-pressure form: the exchange of the
+/// water's own pressure force (EX), or the p' form of the buoyancy (relative or absolute).
+template <bool EX> struct MixtureSelection {
+    /// The water against the soil and the walls standing for it.
+    using WaterFromSoil =
+        TermList<term::VolumeFractionRate, term::DarcyDrag, Optional<EX, term::PressureExchange>>;
+    /// The soil against the water, and against the walls standing for it (a wall carries no
+    /// pressure force of its own to share).
+    using SoilFromWater =
+        TermList<term::DarcyDrag,
+                 std::conditional_t<EX, term::PressureExchange, term::PorePressureForce>>;
+    using SoilFromWalls = TermList<term::DarcyDrag, Optional<!EX, term::PorePressureForce>>;
 };
 
-/// What the pair force reads of a particle.
-template <int D> struct MixtureParticle {
-    Vec<D> v;
-    double volume, pressure; ///< V = m / rho; water: p, soil: p'
-};
-
-/// The drag between soil particle i and water particle a (Eqs. 4, 18, 22), the force on the
-/// soil [N]: V_i V_a C_d,a (v_a - v_i) W_ia, with C_d of the water particle; the water feels
-/// its opposite.
-template <int D, bool PER>
-std::array<double, D> dragForce(const PairGeometry<D, PER>& g, const MixtureParticle<D>& soil,
-                                const MixtureParticle<D>& water, double cd) {
-    const double drag = soil.volume * water.volume * cd * g.w;
-    std::array<double, D> out;
-    for (int d = 0; d < D; ++d) out[d] = drag * (water.v[d] - soil.v[d]);
-    return out;
-}
-
-/// The pore-pressure force of water particle a on soil particle i (Eqs. 19-22) [N]:
-/// -phi_i V_i V_a (p_a - p'_i) grad_i W_ia.
-template <int D, bool PER>
-std::array<double, D> buoyancyForce(const PairGeometry<D, PER>& g, const MixtureParticle<D>& soil,
-                                    double phi, const MixtureParticle<D>& water) {
-    const double b = -(phi * soil.volume * water.volume) * (water.pressure - soil.pressure) * g.f;
-    std::array<double, D> out;
-    for (int d = 0; d < D; ++d) out[d] = b * g.e[d];
-    return out;
-}
-
-/// The exchange form's share of the water's pressure force that soil particle i takes from
-/// water particle a [N]: -phi_i V_i V_a W_ia grad p_a on the soil, its opposite on the water.
-template <int D, bool PER>
-std::array<double, D> exchangeForce(const PairGeometry<D, PER>& g, double soilVolume, double phi,
-                                    double waterVolume, const Vec<D>& gradP) {
-    const double share = -(phi * soilVolume * waterVolume) * g.w;
-    std::array<double, D> out;
-    for (int d = 0; d < D; ++d) out[d] = share * gradP[d];
-    return out;
-}
 } // namespace
 
 template <int D>
@@ -151,9 +110,12 @@ template <int D> template <class F> void TwoFluidMixture<D>::periodicOrNot(F&& f
 template <int D>
 auto TwoFluidMixture<D>::waterSources(const CoupledState<D>& s) const -> std::vector<WaterSource> {
     auto source = [&](const ParticleSet<D>& set, const double* cd, std::size_t listSet) {
-        return WaterSource{set.position().data(),         set.vector("velocity").data(),
-                           set.scalar("mass").data(),     set.scalar("density").data(),
-                           set.scalar("pressure").data(), cd,
+        const Vec<D>* gradP = poreForce_ == PoreForce::exchange && &set == &s.fluid
+                                  ? set.vector(kPressureGradient).data()
+                                  : nullptr;
+        return WaterSource{{set.position().data(), set.vector("velocity").data(),
+                            set.scalar("mass").data(), set.scalar("density").data(),
+                            set.scalar("pressure").data(), cd, gradP},
                            &s.lists(s.solidSet, listSet)};
     };
     std::vector<WaterSource> out{source(s.fluid, dragCoefficient_.data(), s.fluidSet)};
@@ -166,11 +128,8 @@ auto TwoFluidMixture<D>::waterSources(const CoupledState<D>& s) const -> std::ve
 template <int D>
 auto TwoFluidMixture<D>::soilSources(const CoupledState<D>& s) const -> std::vector<SoilSource> {
     auto source = [&](const ParticleSet<D>& set, const double* phi, std::size_t listSet) {
-        return SoilSource{set.position().data(),
-                          set.vector("velocity").data(),
-                          set.scalar("mass").data(),
-                          set.scalar("density").data(),
-                          phi,
+        return SoilSource{{set.position().data(), set.vector("velocity").data(),
+                           set.scalar("mass").data(), set.scalar("density").data(), phi},
                           &s.lists(s.fluidSet, listSet)};
     };
     std::vector<SoilSource> out{source(s.solid, soilFraction_.data(), s.solidSet)};
@@ -198,21 +157,21 @@ void TwoFluidMixture<D>::wallSolidFraction(CoupledState<D>& s, std::size_t w) co
     const auto& frho = s.fluid.scalar("density");
     const NeighbourList& soil = s.lists(s.firstWall + w, s.solidSet);
     const NeighbourList& water = s.lists(s.firstWall + w, s.fluidSet);
-    const PeriodicImage<D, PER> image(*scene_.grid);
-    const KernelTable& kernel = *scene_.kernel;
+    const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
+    using G = MixtureGeometry<D, PER>;
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         double solidVolume = 0.0, soilVolume = 0.0, waterVolume = 0.0;
         for (std::size_t t = 0; t < soil.size(k); ++t) {
             const std::uint32_t j = soil.begin(k)[t];
-            const PairGeometry<D, PER> g(image, kernel, sx[j], x[k]);
+            const auto g = G::soilFirst(sx[j], x[k], c);
             soilVolume += sm[j] / srho[j] * g.w;
             solidVolume += sm[j] / srho[j] * sphi[j] * g.w;
         }
         for (std::size_t t = 0; t < water.size(k); ++t) {
             const std::uint32_t a = water.begin(k)[t];
-            const PairGeometry<D, PER> g(image, kernel, x[k], fx[a]);
+            const auto g = G::soilFirst(x[k], fx[a], c);
             waterVolume += fm[a] / frho[a] * g.w;
         }
         const double volume = std::max(soilVolume, waterVolume);
@@ -227,19 +186,16 @@ template <bool PER>
 void TwoFluidMixture<D>::liquidFraction(const CoupledState<D>& s, double* out) const {
     const auto& x = s.fluid.position();
     const auto sources = soilSources(s);
-    const PeriodicImage<D, PER> image(*scene_.grid);
-    const KernelTable& kernel = *scene_.kernel;
+    const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t a = 0; a < n; ++a) {
-        double solidVolume = 0.0;
+        const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}};
+        MixtureSums<D> sums;
         for (const auto& src : sources)
-            for (std::size_t t = 0; t < src.list->size(a); ++t) {
-                const std::uint32_t j = src.list->begin(a)[t];
-                const PairGeometry<D, PER> g(image, kernel, src.x[j], x[a]);
-                solidVolume += src.m[j] / src.rho[j] * src.phi[j] * g.w;
-            }
-        out[a] = 1.0 - solidVolume;
+            mixtureNeighbours<D, PER, TermList<term::SolidVolumeSummation>>(
+                water, src.fields, src.list->begin(a), src.list->size(a), c, sums);
+        out[a] = 1.0 - sums.interpolated;
     }
 }
 
@@ -323,26 +279,23 @@ void TwoFluidMixture<D>::dragCoefficients(const ParticleSet<D>& set,
     drag_->coefficients(phi.data(), intrinsicDensity_.data(), out.data(), n);
 }
 
-/// Eq. 20: p'_i = sum_a V_a p_a W_ia over the water and the walls.
+/// Eq. 20 at every soil particle.
 template <int D>
 template <bool PER>
 void TwoFluidMixture<D>::porePressure(CoupledState<D>& s) const {
     const auto& x = s.solid.position();
     auto& pp = s.solid.scalar(kPorePressure);
     const auto sources = waterSources(s);
-    const PeriodicImage<D, PER> image(*scene_.grid);
-    const KernelTable& kernel = *scene_.kernel;
+    const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        double sum = 0.0;
+        const MixtureSoil<D> soil{x[i], {}, 0.0, 0.0, 0.0};
+        MixtureSums<D> sums;
         for (const auto& src : sources)
-            for (std::size_t t = 0; t < src.list->size(i); ++t) {
-                const std::uint32_t a = src.list->begin(i)[t];
-                const PairGeometry<D, PER> g(image, kernel, x[i], src.x[a]);
-                sum += src.m[a] / src.rho[a] * src.p[a] * g.w;
-            }
-        pp[i] = sum;
+            mixtureNeighbours<D, PER, TermList<term::PorePressureInterpolation>>(
+                soil, src.fields, src.list->begin(i), src.list->size(i), c, sums);
+        pp[i] = sums.interpolated;
     }
 }
 
@@ -352,18 +305,26 @@ template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {
     dragCoefficients(s.fluid, dragCoefficient_);
     wallDrag_.resize(s.walls.size());
     for (std::size_t w = 0; w < s.walls.size(); ++w) dragCoefficients(s.walls[w], wallDrag_[w]);
+    const bool exchange = poreForce_ == PoreForce::exchange;
     periodicOrNot([&](auto per) {
         constexpr bool PER = decltype(per)::value;
         porePressure<PER>(s);
-        fluidRates<PER>(s);
-        solidRates<PER>(s);
+        if (exchange) {
+            fluidRates<PER, true>(s);
+            solidRates<PER, true>(s);
+        } else {
+            fluidRates<PER, false>(s);
+            solidRates<PER, false>(s);
+        }
     });
 }
 
 /// At each water particle: d phi_l / dt (Eq. 24) and the reaction of the drag of every soil
 /// (and wall) neighbour. The water's share of the pressure gradient, -phi_l grad p, is its
 /// material's pressure term (Eq. 18, the EOS of rho~ and the factor phi_l).
-template <int D> template <bool PER> void TwoFluidMixture<D>::fluidRates(CoupledState<D>& s) {
+template <int D>
+template <bool PER, bool EX>
+void TwoFluidMixture<D>::fluidRates(CoupledState<D>& s) {
     const auto& x = s.fluid.position();
     const auto& v = s.fluid.vector("velocity");
     const auto& m = s.fluid.scalar("mass");
@@ -372,50 +333,34 @@ template <int D> template <bool PER> void TwoFluidMixture<D>::fluidRates(Coupled
     auto& acc = s.fluid.vector("acceleration");
     auto& phiRate = s.fluid.scalar(rateName(kLiquidFraction));
     const auto& phiL = s.fluid.scalar(kLiquidFraction);
-    const bool exchange = poreForce_ == PoreForce::exchange;
-    const Vec<D>* gradP = exchange ? s.fluid.vector(kPressureGradient).data() : nullptr;
+    const Vec<D>* gradP = EX ? s.fluid.vector(kPressureGradient).data() : nullptr;
     const auto sources = soilSources(s);
-    const PeriodicImage<D, PER> image(*scene_.grid);
-    const KernelTable& kernel = *scene_.kernel;
+    const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     fluidRelaxation_.resize(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t a = 0; a < n; ++a) {
-        const MixtureParticle<D> water{v[a], m[a] / rho[a], p[a]};
-        const double cd = dragCoefficient_[a];
-        std::array<double, D> force{};
-        double dphi = 0.0, relax = 0.0;
+        const MixtureWater<D> water{
+            x[a], v[a], m[a] / rho[a], p[a], dragCoefficient_[a], EX ? gradP[a] : Vec<D>::Zero()};
+        MixtureSums<D> sums;
         for (const auto& src : sources)
-            for (std::size_t t = 0; t < src.list->size(a); ++t) {
-                const std::uint32_t i = src.list->begin(a)[t];
-                const PairGeometry<D, PER> g(image, kernel, src.x[i], x[a]);
-                const MixtureParticle<D> soil{src.v[i], src.m[i] / src.rho[i], 0.0};
-                auto f = dragForce(g, soil, water, cd);
-                if (exchange) {
-                    const auto e =
-                        exchangeForce(g, soil.volume, src.phi[i], water.volume, gradP[a]);
-                    for (int d = 0; d < D; ++d) f[d] += e[d];
-                }
-                double vg = 0.0; // v_ai . grad_a W_ai, grad_a W_ai = -F e
-                for (int d = 0; d < D; ++d) {
-                    force[d] -= f[d];
-                    vg -= (v[a][d] - src.v[i][d]) * g.f * g.e[d];
-                }
-                dphi -= soil.volume * src.phi[i] * vg; // Eq. 24
-                relax += soil.volume * g.w;
-            }
+            mixtureNeighbours<D, PER, typename MixtureSelection<EX>::WaterFromSoil>(
+                water, src.fields, src.list->begin(a), src.list->size(a), c, sums);
         // Exchange: the material applied -phi_l V_a grad p_a (Eq. 18); the pairs carry the
         // soil's share, so the water keeps -V_a grad p_a plus their reaction.
-        if (exchange)
-            for (int d = 0; d < D; ++d) force[d] -= (1.0 - phiL[a]) * water.volume * gradP[a][d];
-        for (int d = 0; d < D; ++d) acc[a][d] += force[d] / m[a];
-        phiRate[a] = dphi;
-        fluidRelaxation_[a] = cd * relax / rho[a];
+        if constexpr (EX)
+            for (int d = 0; d < D; ++d)
+                sums.force[d] -= (1.0 - phiL[a]) * water.volume * gradP[a][d];
+        for (int d = 0; d < D; ++d) acc[a][d] += sums.force[d] / m[a];
+        phiRate[a] = sums.liquidFractionRate;
+        fluidRelaxation_[a] = water.cd * sums.relaxation / rho[a];
     }
 }
 
 /// At each soil particle: the buoyancy and drag of every water (and wall) neighbour.
-template <int D> template <bool PER> void TwoFluidMixture<D>::solidRates(CoupledState<D>& s) {
+template <int D>
+template <bool PER, bool EX>
+void TwoFluidMixture<D>::solidRates(CoupledState<D>& s) {
     const auto& x = s.solid.position();
     const auto& v = s.solid.vector("velocity");
     const auto& m = s.solid.scalar("mass");
@@ -424,36 +369,25 @@ template <int D> template <bool PER> void TwoFluidMixture<D>::solidRates(Coupled
     const auto& pp = s.solid.scalar(kPorePressure);
     auto& acc = s.solid.vector("acceleration");
     const auto sources = waterSources(s);
-    const PeriodicImage<D, PER> image(*scene_.grid);
-    const KernelTable& kernel = *scene_.kernel;
+    const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
     const bool relative = poreForce_ == PoreForce::relative;
-    const bool exchange = poreForce_ == PoreForce::exchange;
-    const Vec<D>* gradP = exchange ? s.fluid.vector(kPressureGradient).data() : nullptr;
+    using Select = MixtureSelection<EX>;
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     solidRelaxation_.resize(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const MixtureParticle<D> soil{v[i], m[i] / rho[i], relative ? pp[i] : 0.0};
-        std::array<double, D> force{};
-        double relax = 0.0;
-        for (std::size_t k = 0; k < sources.size(); ++k) {
-            const auto& src = sources[k];
-            for (std::size_t t = 0; t < src.list->size(i); ++t) {
-                const std::uint32_t a = src.list->begin(i)[t];
-                const PairGeometry<D, PER> g(image, kernel, x[i], src.x[a]);
-                const MixtureParticle<D> water{src.v[a], src.m[a] / src.rho[a], src.p[a]};
-                auto f = dragForce(g, soil, water, src.cd[a]);
-                // Exchange: only water particles carry a pressure force to share (k = 0).
-                const auto b = !exchange ? buoyancyForce(g, soil, phi[i], water)
-                               : k == 0
-                                   ? exchangeForce(g, soil.volume, phi[i], water.volume, gradP[a])
-                                   : std::array<double, D>{};
-                for (int d = 0; d < D; ++d) force[d] += f[d] + b[d];
-                relax += water.volume * src.cd[a] * g.w;
-            }
-        }
-        for (int d = 0; d < D; ++d) acc[i][d] += force[d] / m[i];
-        solidRelaxation_[i] = relax / rho[i];
+        const MixtureSoil<D> soil{x[i], v[i], m[i] / rho[i], relative ? pp[i] : 0.0, phi[i]};
+        MixtureSums<D> sums;
+        // sources[0] is the water phase, the others walls standing for water.
+        const auto& water = sources[0];
+        mixtureNeighbours<D, PER, typename Select::SoilFromWater>(
+            soil, water.fields, water.list->begin(i), water.list->size(i), c, sums);
+        for (std::size_t k = 1; k < sources.size(); ++k)
+            mixtureNeighbours<D, PER, typename Select::SoilFromWalls>(
+                soil, sources[k].fields, sources[k].list->begin(i), sources[k].list->size(i), c,
+                sums);
+        for (int d = 0; d < D; ++d) acc[i][d] += sums.force[d] / m[i];
+        solidRelaxation_[i] = sums.relaxation / rho[i];
     }
 }
 
@@ -492,6 +426,17 @@ std::vector<std::string> TwoFluidMixture<D>::describe(const std::string& name) c
         : poreForce_ == PoreForce::absolute ? "absolute (naive -phi grad p, Eq. 19 with p' = 0)"
                                             : "exchange of the water's pressure force",
         dragNumber_));
+    auto loops = [&](auto selection) {
+        using Select = decltype(selection);
+        out.push_back(fmt::format("  {} pair loop (water <- soil, walls): {}", name,
+                                  fmt::join(Select::WaterFromSoil::names(), ", ")));
+        out.push_back(fmt::format("  {} pair loop (soil <- water): {}", name,
+                                  fmt::join(Select::SoilFromWater::names(), ", ")));
+    };
+    if (poreForce_ == PoreForce::exchange)
+        loops(MixtureSelection<true>{});
+    else
+        loops(MixtureSelection<false>{});
     return out;
 }
 

@@ -18,12 +18,14 @@
 // there: for the soil they are water (their pressure, volume and drag), for the water soil of
 // the solid fraction phi_s,w extrapolated from the soil (the soil's solid volume over the
 // water's volume in the wall particle's kernel); the walls are fixed and take up the reaction.
-// The soil's phi_s here is rho_i / rho~_s (rho~_s = rho0 / phi0): its grains keep their volume,
-// so compressing the skeleton squeezes the pore water; the dilatancy closure's `solidFraction`
-// drives the angle psi only.
+// The pair loops are fused from the terms of src/terms/mixture, assembled from the case's
+// pore-pressure form. The soil's phi_s here is rho_i / rho~_s (rho~_s = rho0 / phi0): its grains
+// keep their volume, so compressing the skeleton squeezes the pore water; the dilatancy closure's
+// `solidFraction` drives the angle psi only.
 
 #include "models/drag/DragLaw.h"
 #include "solvers/Interaction.h"
+#include "terms/mixture/MixturePair.h"
 
 #include <memory>
 
@@ -52,14 +54,12 @@ public:
 private:
     /// A set whose particles the soil sees as water: the water phase, or a wall set.
     struct WaterSource {
-        const Vec<D>*x, *v;
-        const double *m, *rho, *p, *cd;
+        MixtureWaterSource<D> fields;
         const NeighbourList* list; ///< the soil's neighbours in this set
     };
     /// A set whose particles the water sees as soil: the soil phase, or a wall set.
     struct SoilSource {
-        const Vec<D>*x, *v;
-        const double *m, *rho, *phi;
+        MixtureSoilSource<D> fields;
         const NeighbourList* list; ///< the water's neighbours in this set
     };
     std::vector<WaterSource> waterSources(const CoupledState<D>& s) const;
@@ -70,8 +70,8 @@ private:
     void updateSoilFraction(const ParticleSet<D>& solid) const;
     template <bool PER> void porePressure(CoupledState<D>& s) const;
     void dragCoefficients(const ParticleSet<D>& set, std::vector<double>& out) const;
-    template <bool PER> void fluidRates(CoupledState<D>& s);
-    template <bool PER> void solidRates(CoupledState<D>& s);
+    template <bool PER, bool EX> void fluidRates(CoupledState<D>& s);
+    template <bool PER, bool EX> void solidRates(CoupledState<D>& s);
     template <class F> void periodicOrNot(F&& f) const;
     static bool mixtureWall(const CoupledState<D>& s, std::size_t w);
 

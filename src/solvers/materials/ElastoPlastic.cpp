@@ -4,6 +4,12 @@
 #include "solvers/ParticleChecks.h"
 #include "solvers/PeriodicImage.h"
 #include "solvers/SceneSetup.h"
+#include "terms/soil/ArtificialStress.h"
+#include "terms/soil/SoilArtificialViscosity.h"
+#include "terms/soil/SoilContinuity.h"
+#include "terms/soil/StressDiffusion.h"
+#include "terms/soil/StressDivergence.h"
+#include "terms/soil/VelocityGradient.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -169,6 +175,50 @@ void ElastoPlastic<D>::addGeostaticStress(ParticleSet<D>& phase, const Dictionar
     }
 }
 
+namespace {
+
+/// The soil's terms, assembled from the case's selection: artificial viscosity (AV; against
+/// walls AVW), artificial stress (AS) and stress diffusion (DIFF), the last two among soil
+/// particles only.
+template <bool AV, bool AVW, bool AS, bool DIFF> struct SoilSelection {
+    using Own =
+        TermList<term::SoilContinuity, term::VelocityGradient, term::StressDivergence,
+                 Optional<AV, term::SoilArtificialViscosity>, Optional<AS, term::ArtificialStress>,
+                 Optional<DIFF, term::StressDiffusion>>;
+    using Walls = TermList<term::SoilContinuity, term::VelocityGradient, term::StressDivergence,
+                           Optional<AVW, term::SoilArtificialViscosity>>;
+};
+
+template <class F> void withBool(bool b, F&& f) {
+    if (b)
+        f(std::true_type{});
+    else
+        f(std::false_type{});
+}
+
+/// Calls f(PER, SoilSelection<...>{}) for the case: the one dispatch from the selection to a
+/// loop, once per rate evaluation, never per pair. (AVW without AV is not a case: av.walls only
+/// matters where the viscosity is active.)
+template <class F> void withSoilTerms(bool periodic, bool av, bool avw, bool as, bool diff, F&& f) {
+    withBool(periodic, [&](auto PER) {
+        withBool(as, [&](auto AS) {
+            withBool(diff, [&](auto DIFF) {
+                auto run = [&](auto AV, auto AVW) {
+                    f(PER, SoilSelection<AV.value, AVW.value, AS.value, DIFF.value>{});
+                };
+                if (!av)
+                    run(std::false_type{}, std::false_type{});
+                else if (!avw)
+                    run(std::true_type{}, std::false_type{});
+                else
+                    run(std::true_type{}, std::true_type{});
+            });
+        });
+    });
+}
+
+} // namespace
+
 template <int D> void ElastoPlastic<D>::computeRates(PhaseState<D>& s) {
     bool periodic = false;
     for (int d = 0; d < D; ++d) periodic = periodic || scene_.grid->periodic(d);
@@ -180,22 +230,14 @@ template <int D> void ElastoPlastic<D>::computeRates(PhaseState<D>& s) {
     {
         ScopedPhase t(s.times, Phase::soilLoop);
         prepareParticleTerms(s.set);
-        periodic ? soilRates<true>(s) : soilRates<false>(s);
+        withSoilTerms(periodic, av_.active(), av_.active() && av_.walls, artificialStress_.active(),
+                      stressDiffusion_.active(), [&](auto per, auto selection) {
+                          soilRates<decltype(per)::value, decltype(selection)>(s);
+                      });
     }
     ScopedPhase t(s.times, Phase::soilLaw);
     constitutiveRates(s);
 }
-
-namespace {
-
-/// One pair (i, j) of the soil loops: x_ij of the nearest image, r^2, W and F (both 0 beyond
-/// the support, where `in` is 0), grad_i W = F x_ij, v_ij, v_ij . grad_i W and v_ij . x_ij.
-template <int D> struct SoilPair {
-    std::array<double, D> e, gw, vij;
-    double r2, wk, F, in, vg, vr;
-};
-
-} // namespace
 
 template <int D> void ElastoPlastic<D>::prepareParticleTerms(const ParticleSet<D>& phase) {
     const auto& rho = phase.scalar("density");
@@ -289,168 +331,76 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
     }
 }
 
-template <int D> template <bool PER> void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
+template <int D>
+template <bool PER, class Selection>
+void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
     const auto& x = s.set.position();
     const auto& v = s.set.vector("velocity");
     const auto& rho = s.set.scalar("density");
     const auto& m = s.set.scalar("mass");
     auto& acc = s.set.vector("acceleration");
     auto& drho = s.set.scalar("densityRate");
-    const double h = kernel().h(), eta2 = 0.01 * h * h, R2 = kernel().radius2();
-    const double alpha = av_.alpha, beta = av_.beta, c = soundSpeed_;
-    const bool av = av_.active(), avWalls = av && av_.walls;
-    const bool stressTerm = artificialStress_.active();
-    const bool diffuse = stressDiffusion_.active();
-    const double diffusion = 2.0 * stressDiffusion_.delta * h * soundSpeed_;
-    const auto sigma = stressColumns<D>(std::as_const(s.set));
-    stressDiffusionRate_.assign(diffuse ? x.size() : 0, Tensor3::Zero());
-    const int exponent = artificialStress_.exponent;
+    const double h = kernel().h();
+    constexpr bool diffuse = (Selection::Own::writes & sum::stressRate) != 0;
+    using L = StressLayout<D>;
     double w0 = 1.0, unusedF;
     kernel().eval(scene_.dx * scene_.dx, w0, unusedF);
+    const SoilConstants<D, PER> k{&kernel(),
+                                  PeriodicImage<D, PER>(*scene_.grid),
+                                  kernel().radius2(),
+                                  h,
+                                  0.01 * h * h,
+                                  av_.alpha,
+                                  av_.beta,
+                                  soundSpeed_,
+                                  w0,
+                                  artificialStress_.exponent,
+                                  2.0 * stressDiffusion_.delta * h * soundSpeed_};
+    const auto sigma = stressColumns<D>(std::as_const(s.set));
+    const SoilNeighbours<D> soil{x.data(),
+                                 v.data(),
+                                 m.data(),
+                                 rho.data(),
+                                 stressOverRho2_.data(),
+                                 artificialStressTerm_.data(),
+                                 sigma,
+                                 L::count};
+    stressDiffusionRate_.assign(diffuse ? x.size() : 0, Tensor3::Zero());
     const Vec<D> g = scene_.gravity;
     const double damp = damping(s.time) ? dampingCoefficient_ : 0.0;
-    // The wall fields the loop reads, looked up once rather than per particle.
-    struct WallFields {
-        const Vec<D>*x, *v, *vMirror;
-    };
-    std::vector<WallFields> walls;
-    for (const auto& set : s.walls)
+    std::vector<WallNeighbours<D>> walls;
+    for (std::size_t w = 0; w < s.walls.size(); ++w) {
+        const auto& set = s.walls[w];
         walls.push_back({set.position().data(), set.vector("velocity").data(),
-                         set.vector("mirrorVelocity").data()});
-    const double wallMass = rho0_ * std::pow(scene_.dx, D);
+                         set.vector("mirrorVelocity").data(), wallStressOverRho2_[w].data(),
+                         rho0_ * std::pow(scene_.dx, D), rho0_});
+    }
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     velocityGradient_.resize(n);
     maxMu_.resize(n);
     const NeighbourList& own = s.lists(s.self, s.self);
-    const PeriodicImage<D, PER> image(*scene_.grid);
-    // Monaghan's artificial viscosity with the soil's sound speed, as a pressure-like term;
-    // `in` (0 beyond the support) keeps skin entries out of the time step's mu maximum.
-    auto viscous = [&](double vr, double r2, double rhoBar, double in, double& mui) {
-        const double mu = h * vr / (r2 + eta2);
-        mui = std::max(mui, in * std::abs(mu));
-        return vr < 0 ? (-alpha * c * mu + beta * mu * mu) / rhoBar : 0.0;
-    };
-    // W and F at r2, both 0 for list entries in the skin beyond the support: they then add
-    // exactly zero to every sum (every term carries F or W), with no branch per pair.
-    auto kernelAt = [&](double r2, double& wk, double& F, double& in) {
-        in = r2 < R2 ? 1.0 : 0.0;
-        kernel().eval(r2 < R2 ? r2 : 0.0, wk, F);
-        wk *= in;
-        F *= in;
-    };
-    // The geometry of a pair, in the same operations and order for soil and wall neighbours.
-    auto pairAt = [&](const Vec<D>& xi, const Vec<D>& vi, const Vec<D>& xj, const Vec<D>& vj) {
-        SoilPair<D> p;
-        p.r2 = 0.0;
-        for (int d = 0; d < D; ++d) {
-            p.e[d] = image.component(xi[d], xj[d], d);
-            p.r2 += p.e[d] * p.e[d];
-        }
-        kernelAt(p.r2, p.wk, p.F, p.in);
-        p.vg = 0.0, p.vr = 0.0;
-        for (int d = 0; d < D; ++d) {
-            p.gw[d] = p.F * p.e[d];
-            p.vij[d] = vi[d] - vj[d];
-            p.vg += p.vij[d] * p.gw[d];
-            p.vr += p.vij[d] * p.e[d];
-        }
-        return p;
-    };
-    using L = StressLayout<D>;
-    // Plain scalars per pair (no Eigen temporaries, which the compiler spilled to the stack in
-    // the periodic loop), the same operations in the same order as the Eigen expressions of the
-    // cell-search loop this replaces.
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        std::array<double, D> ai{};
-        std::array<std::array<double, D>, D> gradV{};
-        double di = 0.0, mui = 0.0;
-        const Vec<D> xi = x[i], vi = v[i];
-        const double rhoi = rho[i];
-        const Mat Si = stressOverRho2_[i], Ri = artificialStressTerm_[i];
-        std::array<double, 6> sigmai{}, dsigma{};
-        if (diffuse)
-            for (int k = 0; k < L::count; ++k) sigmai[k] = sigma[k][i];
-        const std::uint32_t* js = own.begin(i);
-        const std::size_t count = own.size(i);
-        for (std::size_t t = 0; t < count; ++t) {
-            const std::uint32_t j = js[t]; // the list holds no self pair
-            const SoilPair<D> p = pairAt(xi, vi, x[j], v[j]);
-            const auto &gw = p.gw, &vij = p.vij;
-            const double r2 = p.r2, wk = p.wk, F = p.F, in = p.in, vg = p.vg, vr = p.vr;
-            const double mj = m[j], rhoj = rho[j], volj = mj / rhoj;
-            di += mj * vg;
-            for (int a = 0; a < D; ++a)
-                for (int b = 0; b < D; ++b) gradV[a][b] -= (volj * vij[a]) * gw[b];
-            const Mat& Sj = stressOverRho2_[j];
-            std::array<std::array<double, D>, D> M; // Eq. 22, first sum
-            for (int a = 0; a < D; ++a)
-                for (int b = 0; b < D; ++b) M[a][b] = Si(a, b) + Sj(a, b);
-            if (av) {
-                const double pi = viscous(vr, r2, 0.5 * (rhoi + rhoj), in, mui);
-                for (int d = 0; d < D; ++d) M[d][d] -= pi;
-            }
-            // (W^n is 0 beyond the support: pow is skipped there, the result is the same.)
-            if (stressTerm && in > 0) {
-                const double f = std::pow(wk / w0, exponent);
-                const Mat& Rj = artificialStressTerm_[j];
-                for (int a = 0; a < D; ++a)
-                    for (int b = 0; b < D; ++b) M[a][b] += f * (Ri(a, b) + Rj(a, b));
-            }
-            for (int a = 0; a < D; ++a) {
-                double s = 0.0;
-                for (int b = 0; b < D; ++b) s += M[a][b] * gw[b];
-                ai[a] += mj * s;
-            }
-            // delta-SPH diffusion of the stress (Molteni & Colagrossi 2009 form): damps the
-            // particle-scale stress noise that otherwise weakens the soil locally.
-            if (diffuse) {
-                const double k = diffusion * F * mj / rhoj;
-                for (int q = 0; q < L::count; ++q) dsigma[q] -= k * (sigma[q][j] - sigmai[q]);
-            }
-        }
-        for (std::size_t w = 0; w < s.walls.size(); ++w) {
-            const Vec<D>*wx = walls[w].x, *wv = walls[w].v, *wvMirror = walls[w].vMirror;
-            const Mat* wS = wallStressOverRho2_[w].data();
+        SoilParticle<D> pi{x[i], v[i], rho[i], stressOverRho2_[i], artificialStressTerm_[i], {}};
+        if constexpr (diffuse)
+            for (int q = 0; q < L::count; ++q) pi.sigma[q] = sigma[q][i];
+        SoilAccumulator<D> sums;
+        soilNeighbours<D, PER, typename Selection::Own>(pi, soil, own.begin(i), own.size(i), k,
+                                                        sums);
+        for (std::size_t w = 0; w < walls.size(); ++w) {
             const NeighbourList& list = s.lists(s.self, s.firstWall + w);
-            const std::uint32_t* wjs = list.begin(i);
-            const std::size_t wcount = list.size(i);
-            for (std::size_t t = 0; t < wcount; ++t) {
-                const std::uint32_t j = wjs[t];
-                const SoilPair<D> p = pairAt(xi, vi, wx[j], wv[j]);
-                const auto& gw = p.gw;
-                const double r2 = p.r2, in = p.in, vg = p.vg, vr = p.vr;
-                const double mj = wallMass, volj = mj / rho0_;
-                di += mj * vg;
-                // The wall's mirrored velocity: the soil shears against a no-slip wall and is
-                // only compressed by a free-slip one.
-                for (int a = 0; a < D; ++a)
-                    for (int b = 0; b < D; ++b)
-                        gradV[a][b] -= (volj * (vi[a] - wvMirror[j][a])) * gw[b];
-                const Mat& Sj = wS[j];
-                std::array<std::array<double, D>, D> M;
-                for (int a = 0; a < D; ++a)
-                    for (int b = 0; b < D; ++b) M[a][b] = Si(a, b) + Sj(a, b);
-                if (avWalls) {
-                    const double pi = viscous(vr, r2, 0.5 * (rhoi + rho0_), in, mui);
-                    for (int d = 0; d < D; ++d) M[d][d] -= pi;
-                }
-                for (int a = 0; a < D; ++a) {
-                    double s = 0.0;
-                    for (int b = 0; b < D; ++b) s += M[a][b] * gw[b];
-                    ai[a] += mj * s;
-                }
-            }
+            soilNeighbours<D, PER, typename Selection::Walls>(pi, walls[w], list.begin(i),
+                                                              list.size(i), k, sums);
         }
-        for (int d = 0; d < D; ++d) acc[i][d] = (ai[d] + g[d]) - damp * vi[d];
-        drho[i] = di;
+        for (int d = 0; d < D; ++d) acc[i][d] = (sums.a[d] + g[d]) - damp * v[i][d];
+        drho[i] = sums.drho;
         for (int a = 0; a < D; ++a)
-            for (int b = 0; b < D; ++b) velocityGradient_[i](a, b) = gradV[a][b];
-        maxMu_[i] = mui;
-        if (diffuse) {
+            for (int b = 0; b < D; ++b) velocityGradient_[i](a, b) = sums.gradV[a][b];
+        maxMu_[i] = sums.mu;
+        if constexpr (diffuse) {
             Tensor3& out = stressDiffusionRate_[i];
             for (int q = 0; q < L::count; ++q)
-                out(L::row[q], L::col[q]) = out(L::col[q], L::row[q]) = dsigma[q];
+                out(L::row[q], L::col[q]) = out(L::col[q], L::row[q]) = sums.dsigma[q];
         }
     }
 }
@@ -550,6 +500,14 @@ std::vector<std::string> ElastoPlastic<D>::describe(const std::string& name) con
             dampingEndTime_ > 0 ? fmt::format(" until t = {} s", dampingEndTime_) : ""));
     if (scene_.gravity.norm() > 0) terms.push_back("gravity");
     out.push_back(fmt::format("  {} active terms: {}", name, fmt::join(terms, ", ")));
+    withSoilTerms(false, av_.active(), av_.active() && av_.walls, artificialStress_.active(),
+                  stressDiffusion_.active(), [&](auto, auto selection) {
+                      using Select = decltype(selection);
+                      out.push_back(fmt::format("  {0} pair loop ({0} <- {0}): {1}", name,
+                                                fmt::join(Select::Own::names(), ", ")));
+                      out.push_back(fmt::format("  {0} pair loop ({0} <- walls): {1}", name,
+                                                fmt::join(Select::Walls::names(), ", ")));
+                  });
     return out;
 }
 

@@ -3,9 +3,10 @@
 // sum, Eqs. 10-17 and 27-28; Bui et al. 2008): continuity, momentum with the stress divergence,
 // the Jaumann stress rate of a registered soil law with its plastic return, an optional
 // dilatancy closure (Eqs. 7-8), artificial viscosity, artificial stress and stress diffusion,
-// against dynamic wall particles that carry the Adami stress and a mirrored velocity. The pair
-// loops gather over the scene's neighbour lists in double precision (the stresses span orders
-// of magnitude).
+// against dynamic wall particles that carry the Adami stress and a mirrored velocity. Its pair
+// loop is fused from the terms of src/terms/soil, assembled from the case's selection, and
+// gathers over the scene's neighbour lists in double precision (the stresses span orders of
+// magnitude).
 
 #include "models/densityDiffusion/DensityDiffusion.h"
 #include "models/dilatancy/Dilatancy.h"
@@ -86,7 +87,7 @@ private:
                             std::size_t last);
     void prepareParticleTerms(const ParticleSet<D>& phase);
     template <bool PER> void wallStress(PhaseState<D>& s, std::size_t w);
-    template <bool PER> void soilRates(PhaseState<D>& s);
+    template <bool PER, class Selection> void soilRates(PhaseState<D>& s);
     void constitutiveRates(PhaseState<D>& s);
     bool damping(double time) const;
 

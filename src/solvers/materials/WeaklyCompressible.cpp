@@ -4,6 +4,13 @@
 #include "models/viscosity/LaminarViscosity.h"
 #include "solvers/ParticleChecks.h"
 #include "solvers/SceneSetup.h"
+#include "terms/water/Continuity.h"
+#include "terms/water/DensityDiffusion.h"
+#include "terms/water/MixturePressureGradient.h"
+#include "terms/water/MonaghanViscosity.h"
+#include "terms/water/MorrisViscosity.h"
+#include "terms/water/NoSlipVelocity.h"
+#include "terms/water/PressureGradient.h"
 
 #include <cmath>
 #include <limits>
@@ -97,7 +104,7 @@ void WeaklyCompressible<D>::start(ParticleSet<D>& phase, std::vector<ParticleSet
 }
 
 /// Calls f(std::integral_constant<bool, b>): the instantiation of a loop is picked once per
-/// rate evaluation, never per pair.
+/// set pair and rate evaluation, never per pair.
 template <class F> static void withBool(bool b, F&& f) {
     if (b)
         f(std::true_type{});
@@ -105,36 +112,79 @@ template <class F> static void withBool(bool b, F&& f) {
         f(std::false_type{});
 }
 
-template <int D> void WeaklyCompressible<D>::computeRates(PhaseState<D>& s) {
-    {
-        ScopedPhase t(s.times, Phase::neighbours);
-        copyPairFields(s.set, nullptr, fluidPair_);
-    }
-    {
-        ScopedPhase t(s.times, Phase::wallLoop);
-        wallPair_.resize(s.walls.size());
-        for (std::size_t w = 0; w < s.walls.size(); ++w) {
-            wallRates(s, w);
-            copyPairFields(s.walls[w], "noSlipVelocity", wallPair_[w]);
-        }
-    }
-    ScopedPhase t(s.times, Phase::fluidLoop);
-    const bool av = av_.active(), lam = nu_ > 0, diff = diffusion_.active();
-    const bool vol = liquidFraction(s.set) != nullptr;
+namespace {
+
+/// The water's terms, assembled from the case's selection: artificial viscosity (AV), laminar
+/// viscosity (LAM), density diffusion (DIFF), and the volume form of the pressure gradient in a
+/// mixture (VOL). Against a wall set: no diffusion; artificial viscosity if it acts on walls
+/// (AVW); the laminar term against the no-slip velocity, or none (free slip, LAMW = false).
+template <bool AV, bool LAM, bool DIFF, bool VOL> struct WaterSelection {
+    using Own =
+        TermList<term::Continuity,
+                 std::conditional_t<VOL, term::MixturePressureGradient, term::PressureGradient>,
+                 std::conditional_t<AV, term::MonaghanViscosity, term::SignalSpeed>,
+                 Optional<LAM, term::MorrisViscosity>, Optional<DIFF, term::DensityDiffusion>>;
+    template <bool AVW, bool LAMW>
+    using Walls = typename WaterSelection<AV && AVW, LAM && LAMW, false, VOL>::Own;
+};
+
+/// A wall particle's terms against the water: its continuity and its no-slip velocity.
+using WallTerms = TermList<term::Continuity, term::NoSlipVelocity>;
+
+/// Calls f(WaterSelection<av, lam, diff, vol>{}): the one dispatch from the case to a loop.
+template <class F> void withWaterTerms(bool av, bool lam, bool diff, bool vol, F&& f) {
     withBool(av, [&](auto AV) {
         withBool(lam, [&](auto LAM) {
             withBool(diff, [&](auto DIFF) {
                 withBool(vol, [&](auto VOL) {
-                    fluidRates<AV.value, LAM.value, DIFF.value, VOL.value>(s);
+                    f(WaterSelection<AV.value, LAM.value, DIFF.value, VOL.value>{});
                 });
             });
         });
     });
 }
 
+/// Particle i of a pair copy, reading only the columns it holds.
+template <int D> PairParticle<D> particleOf(const PairFields<D>& f, std::size_t i) {
+    PairParticle<D> p;
+    for (int d = 0; d < D; ++d) p.x[d] = f.x[d][i], p.v[d] = f.v[d][i];
+    if (f.has(column::density)) p.rho = f.rho[i];
+    if (f.has(column::densityDeviation)) p.drho = f.drho[i];
+    if (f.has(column::pressure)) p.pr = f.pr[i];
+    if (f.has(column::soundSpeed)) p.c = f.c[i];
+    if (!f.invRhoTilde.empty()) p.invRhoTilde = f.invRhoTilde[i];
+    return p;
+}
+
+} // namespace
+
+template <int D> void WeaklyCompressible<D>::computeRates(PhaseState<D>& s) {
+    const bool av = av_.active(), lam = nu_ > 0, diff = diffusion_.active();
+    const bool vol = liquidFraction(s.set) != nullptr;
+    withWaterTerms(av, lam, diff, vol, [&](auto selection) {
+        ScopedPhase t(s.times, Phase::neighbours);
+        using Own = typename decltype(selection)::Own;
+        copyPairFields(s.set, nullptr, Own::reads | WallTerms::reads, fluidPair_);
+    });
+    {
+        ScopedPhase t(s.times, Phase::wallLoop);
+        wallPair_.resize(s.walls.size());
+        for (std::size_t w = 0; w < s.walls.size(); ++w) {
+            wallRates(s, w);
+            const bool noSlip = s.wallInteraction[w].noSlip;
+            withWaterTerms(av && av_.walls, lam && noSlip, false, vol, [&](auto selection) {
+                using Own = typename decltype(selection)::Own;
+                copyPairFields(s.walls[w], "noSlipVelocity", Own::reads, wallPair_[w]);
+            });
+        }
+    }
+    ScopedPhase t(s.times, Phase::fluidLoop);
+    withWaterTerms(av, lam, diff, vol, [&](auto selection) { fluidRates<decltype(selection)>(s); });
+}
+
 template <int D>
 void WeaklyCompressible<D>::copyPairFields(const ParticleSet<D>& set, const char* lamVelocity,
-                                           PairFields<D>& out) const {
+                                           unsigned columns, PairFields<D>& out) const {
     const auto& x = set.position();
     const auto& v = set.vector("velocity");
     const Vec<D>* lam = lamVelocity ? set.vector(lamVelocity).data() : nullptr;
@@ -145,7 +195,7 @@ void WeaklyCompressible<D>::copyPairFields(const ParticleSet<D>& set, const char
     const double rho0 = eos_->rho0();
     const double* phi = liquidFraction(set);
     const bool volumeForm = phi != nullptr;
-    out.resize(x.size(), lam != nullptr);
+    out.resize(x.size(), columns, lam != nullptr);
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i)
@@ -156,7 +206,8 @@ void WeaklyCompressible<D>::copyPairFields(const ParticleSet<D>& set, const char
     out.invRhoTilde.resize(phi ? x.size() : 0);
     for (std::size_t i = 0; i < out.invRhoTilde.size(); ++i) {
         out.invRhoTilde[i] = static_cast<float>(phi[i] / rho[i]);
-        out.drho[i] = static_cast<float>(rho[i] / phi[i] - rho0);
+        if (out.has(column::densityDeviation))
+            out.drho[i] = static_cast<float>(rho[i] / phi[i] - rho0);
     }
 }
 
@@ -188,7 +239,7 @@ template <int D> PairConstants<D> WeaklyCompressible<D>::pairConstants() const {
 }
 
 template <int D>
-template <bool AV, bool LAM, bool DIFF, bool VOL>
+template <class Selection>
 void WeaklyCompressible<D>::fluidRates(PhaseState<D>& s) {
     auto& acc = s.set.vector("acceleration");
     auto& drho = s.set.scalar("densityRate");
@@ -196,14 +247,15 @@ void WeaklyCompressible<D>::fluidRates(PhaseState<D>& s) {
     const Vec<D> gravity = scene_.gravity;
     maxMu_.resize(acc.size());
     // A mixture that moves the water's pressure force between the phases reads its gradient.
-    Vec<D>* gradP = VOL && s.set.vectors().count("pressureGradient")
+    Vec<D>* gradP = (Selection::Own::writes & sum::pressureGradient) != 0 &&
+                            s.set.vectors().count("pressureGradient")
                         ? s.set.vector("pressureGradient").data()
                         : nullptr;
     const auto n = static_cast<std::ptrdiff_t>(acc.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         FluidSums<D> sums;
-        particleRates<AV, LAM, DIFF, VOL>(s, i, k, sums);
+        particleRates<Selection>(s, i, k, sums);
         if (gradP)
             for (int d = 0; d < D; ++d) gradP[i][d] = sums.g[d];
         for (int d = 0; d < D; ++d) acc[i][d] = sums.a[d] + gravity[d];
@@ -228,27 +280,23 @@ template <class F> static void dispatch2(bool a, bool b, F&& f) {
 }
 
 template <int D>
-template <bool AV, bool LAM, bool DIFF, bool VOL>
+template <class Selection>
 void WeaklyCompressible<D>::particleRates(const PhaseState<D>& s, std::size_t i,
                                           const PairConstants<D>& k, FluidSums<D>& sums) const {
-    const auto& f = fluidPair_;
-    PairParticle<D> pi;
-    for (int d = 0; d < D; ++d) pi.x[d] = f.x[d][i], pi.v[d] = f.v[d][i];
-    pi.rho = f.rho[i], pi.drho = f.drho[i], pi.pr = f.pr[i], pi.c = f.c[i];
-    if constexpr (VOL) pi.invRhoTilde = f.invRhoTilde[i];
+    const PairParticle<D> pi = particleOf(fluidPair_, i);
     auto run = [&](auto per) {
         constexpr bool PER = decltype(per)::value;
         const auto& own = s.lists(s.self, s.self);
-        fluidNeighbours<D, AV, LAM, DIFF, PER, VOL>(pi, f, own.begin(i), own.size(i), k, sums);
-        // Wall neighbours: no diffusion; artificial viscosity if it acts on walls; the laminar
-        // term against the no-slip velocity (E8), or none (free slip).
+        using Own = typename Selection::Own;
+        waterNeighbours<D, PER, Own>(pi, fluidPair_, own.begin(i), own.size(i), k, sums);
         for (std::size_t w = 0; w < s.walls.size(); ++w)
-            dispatch2(
-                AV && av_.walls, LAM && s.wallInteraction[w].noSlip, [&](auto avw, auto lamw) {
-                    const auto& list = s.lists(s.self, s.firstWall + w);
-                    fluidNeighbours<D, decltype(avw)::value, decltype(lamw)::value, false, PER,
-                                    VOL>(pi, wallPair_[w], list.begin(i), list.size(i), k, sums);
-                });
+            dispatch2(av_.walls, s.wallInteraction[w].noSlip, [&](auto avw, auto lamw) {
+                using Walls =
+                    typename Selection::template Walls<decltype(avw)::value, decltype(lamw)::value>;
+                const auto& list = s.lists(s.self, s.firstWall + w);
+                waterNeighbours<D, PER, Walls>(pi, wallPair_[w], list.begin(i), list.size(i), k,
+                                               sums);
+            });
     };
     if (k.periodic)
         run(std::true_type{});
@@ -267,16 +315,15 @@ template <int D> void WeaklyCompressible<D>::wallRates(PhaseState<D>& s, std::si
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        std::array<double, D> xi;
-        std::array<float, D> vi;
-        for (int d = 0; d < D; ++d) xi[d] = x[i][d], vi[d] = static_cast<float>(v[i][d]);
-        WallSums<D> sums;
+        PairParticle<D> pi;
+        for (int d = 0; d < D; ++d) pi.x[d] = x[i][d], pi.v[d] = static_cast<float>(v[i][d]);
+        FluidSums<D> sums;
         const auto* js = list.begin(i);
         const std::size_t m = list.size(i);
         if (k.periodic)
-            wallNeighbours<D, true>(xi, vi, fluidPair_, js, m, k, sums);
+            waterNeighbours<D, true, WallTerms>(pi, fluidPair_, js, m, k, sums);
         else
-            wallNeighbours<D, false>(xi, vi, fluidPair_, js, m, k, sums);
+            waterNeighbours<D, false, WallTerms>(pi, fluidPair_, js, m, k, sums);
         drho[i] = sums.drho;
         // No-slip wall velocity of Adami, Hu & Adams (2012): the wall value mirrors the
         // Shepard-averaged fluid velocity about the wall's own, so v = v_wall at the interface.
@@ -372,6 +419,13 @@ std::vector<std::string> WeaklyCompressible<D>::describe(const std::string& name
             fmt::format("density diffusion {} (delta {})", diffName_, diffusion_.delta));
     if (scene_.gravity.norm() > 0) terms.push_back("gravity");
     out.push_back(fmt::format("  {} active terms: {}", name, fmt::join(terms, ", ")));
+    // The fused loop as the selection assembled it (src/terms/water); the mixture's form is
+    // the one its interaction asks for at run time.
+    withWaterTerms(av_.active(), nu_ > 0, diffusion_.active(), false, [&](auto selection) {
+        using Own = typename decltype(selection)::Own;
+        out.push_back(
+            fmt::format("  {0} pair loop ({0} <- {0}): {1}", name, fmt::join(Own::names(), ", ")));
+    });
     return out;
 }
 

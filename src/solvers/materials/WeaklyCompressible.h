@@ -1,15 +1,16 @@
 #pragma once
 // Water as a weakly compressible fluid (the seed paper's water phase without the soil terms,
 // Eqs. 9 and 18): continuity with delta-SPH diffusion, momentum with pressure, artificial and
-// laminar viscosity and gravity, against dynamic wall particles. The pair loops (PairLoop.h)
-// gather per particle over the scene's neighbour lists, instantiated for the active terms (a
-// scene pays only for what it enables).
+// laminar viscosity and gravity, against dynamic wall particles. Its pair loops are fused from
+// the terms of src/terms/water (one struct per term), assembled from the case's selection once
+// per set pair, and gather per particle over the scene's neighbour lists (a scene pays only for
+// what it enables).
 
 #include "models/densityDiffusion/DensityDiffusion.h"
 #include "models/eos/EquationOfState.h"
 #include "models/viscosity/ArtificialViscosity.h"
 #include "solvers/Material.h"
-#include "solvers/PairLoop.h"
+#include "terms/water/WaterPair.h"
 
 #include <memory>
 
@@ -40,11 +41,11 @@ private:
         std::size_t first, last;
         bool hydrostatic;
     };
-    void copyPairFields(const ParticleSet<D>& set, const char* lamVelocity,
+    void copyPairFields(const ParticleSet<D>& set, const char* lamVelocity, unsigned columns,
                         PairFields<D>& out) const;
     PairConstants<D> pairConstants() const;
-    template <bool AV, bool LAM, bool DIFF, bool VOL> void fluidRates(PhaseState<D>& s);
-    template <bool AV, bool LAM, bool DIFF, bool VOL>
+    template <class Selection> void fluidRates(PhaseState<D>& s);
+    template <class Selection>
     void particleRates(const PhaseState<D>& s, std::size_t i, const PairConstants<D>& k,
                        FluidSums<D>& sums) const;
     void wallRates(PhaseState<D>& s, std::size_t w);

@@ -1,0 +1,97 @@
+#pragma once
+// What the mixture's terms (src/terms/mixture) read and add to, in double precision. A water
+// particle's neighbours are soil (MixtureSoilSource: the soil phase, or a wall set standing for
+// the soil beyond it); a soil particle's are water (MixtureWaterSource: the water phase, or a
+// wall set standing for the water). Both sides of a pair evaluate its geometry with the soil
+// first, so that a force each side computes is the same number with the opposite sign.
+
+#include "core/Types.h"
+#include "models/kernels/KernelTable.h"
+#include "solvers/PeriodicImage.h"
+#include "terms/GatherLoop.h"
+#include "terms/Term.h"
+
+#include <array>
+#include <cstdint>
+
+namespace tfsph {
+
+/// A set whose particles the soil sees as water: the water phase, or a wall set.
+template <int D> struct MixtureWaterSource {
+    const Vec<D>*x, *v;
+    const double *m, *rho, *p, *cd;
+    const Vec<D>* gradP; ///< the water's pressure gradient (exchange form; water phase only)
+};
+
+/// A set whose particles the water sees as soil: the soil phase, or a wall set.
+template <int D> struct MixtureSoilSource {
+    const Vec<D>*x, *v;
+    const double *m, *rho, *phi; ///< phi: the solid fraction phi_s
+};
+
+/// Water particle a, as the mixture's terms read it.
+template <int D> struct MixtureWater {
+    Vec<D> x, v;
+    double volume, pressure, cd; ///< V = m / rho, p, C_d of its drag law
+    Vec<D> gradP;                ///< exchange form: its pressure gradient
+};
+
+/// Soil particle i, as the mixture's terms read it.
+template <int D> struct MixtureSoil {
+    Vec<D> x, v;
+    double volume, porePressure, phi; ///< V = m / rho, p' (Eq. 20; 0 in the absolute form), phi_s
+};
+
+template <int D, bool PER> struct MixtureConstants {
+    const KernelTable* kernel;
+    PeriodicImage<D, PER> image;
+};
+
+/// One water-soil pair: e = x_soil - x_water of the nearest image, W and F (0 beyond the
+/// support).
+template <int D> struct MixturePairGeometry {
+    std::array<double, D> e;
+    double w, f;
+};
+
+template <int D, bool PER> struct MixtureGeometry {
+    static MixturePairGeometry<D> of(const MixtureWater<D>& a, const MixtureSoilSource<D>& n,
+                                     std::uint32_t j, const MixtureConstants<D, PER>& k) {
+        return soilFirst(n.x[j], a.x, k);
+    }
+    static MixturePairGeometry<D> of(const MixtureSoil<D>& i, const MixtureWaterSource<D>& n,
+                                     std::uint32_t j, const MixtureConstants<D, PER>& k) {
+        return soilFirst(i.x, n.x[j], k);
+    }
+    static MixturePairGeometry<D> soilFirst(const Vec<D>& xSoil, const Vec<D>& xWater,
+                                            const MixtureConstants<D, PER>& k) {
+        MixturePairGeometry<D> g;
+        double r2 = 0.0;
+        for (int d = 0; d < D; ++d) {
+            g.e[d] = k.image.component(xSoil[d], xWater[d], d);
+            r2 += g.e[d] * g.e[d];
+        }
+        const double R2 = k.kernel->radius2(), in = r2 < R2 ? 1.0 : 0.0;
+        k.kernel->eval(r2 < R2 ? r2 : 0.0, g.w, g.f);
+        g.w *= in;
+        g.f *= in;
+        return g;
+    }
+};
+
+/// The sums of one particle over the other phase.
+template <int D> struct MixtureSums {
+    std::array<double, D> force{}; ///< [N]
+    double liquidFractionRate = 0.0;
+    double relaxation = 0.0;   ///< the drag's relaxation sum (time step)
+    double interpolated = 0.0; ///< an interpolation pass: p' (Eq. 20) or the solid volume (Eq. 23)
+};
+
+/// The fused loop of Terms over the `m` neighbours js (of `n`) of particle i.
+template <int D, bool PER, class Terms, class I, class N>
+void mixtureNeighbours(const I& i, const N& n, const std::uint32_t* js, std::size_t m,
+                       const MixtureConstants<D, PER>& k, MixtureSums<D>& acc) {
+    gather<Terms, MixtureGeometry<D, PER>>(i, n, js, m, k, acc);
+}
+
+} // namespace tfsph

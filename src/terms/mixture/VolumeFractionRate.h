@@ -1,0 +1,36 @@
+#pragma once
+#include "terms/mixture/MixturePair.h"
+
+namespace tfsph::term {
+
+/// Eq. 24: d phi_l,a / dt -= V_j phi_j v_aj . grad_a W_aj over the soil (and the walls standing
+/// for it), grad_a W_aj = -F e with e = x_j - x_a: the exact rate of Eq. 23.
+struct VolumeFractionRate {
+    static constexpr const char* name = "volume-fraction rate (Eq. 24)";
+    static constexpr unsigned reads =
+        column::mass | column::density | column::velocity | column::solidFraction;
+    static constexpr unsigned writes = sum::liquidFractionRate;
+    template <int D, bool PER>
+    static void add(const MixtureWater<D>& a, const MixtureSoilSource<D>& n, std::uint32_t j,
+                    const MixturePairGeometry<D>& g, const MixtureConstants<D, PER>&,
+                    MixtureSums<D>& acc) {
+        double vg = 0.0;
+        for (int d = 0; d < D; ++d) vg -= (a.v[d] - n.v[j][d]) * g.f * g.e[d];
+        acc.liquidFractionRate -= n.m[j] / n.rho[j] * n.phi[j] * vg;
+    }
+};
+
+/// Eq. 23's solid volume at water particle a: sum_j V_j phi_j W_aj over the soil and the walls.
+struct SolidVolumeSummation {
+    static constexpr const char* name = "volume fraction (Eq. 23)";
+    static constexpr unsigned reads = column::mass | column::density | column::solidFraction;
+    static constexpr unsigned writes = sum::kernelSum;
+    template <int D, bool PER>
+    static void add(const MixtureWater<D>&, const MixtureSoilSource<D>& n, std::uint32_t j,
+                    const MixturePairGeometry<D>& g, const MixtureConstants<D, PER>&,
+                    MixtureSums<D>& acc) {
+        acc.interpolated += n.m[j] / n.rho[j] * n.phi[j] * g.w;
+    }
+};
+
+} // namespace tfsph::term

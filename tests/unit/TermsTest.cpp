@@ -1,0 +1,285 @@
+// The pair terms of src/terms: each term against the continuum operator it discretises on a
+// lattice (the divergence, gradient and stress divergence of linear fields within 1 % at
+// h = 2.5 dx, where the lattice's moment error is below 0.1 %; at the production h = 1.3 dx it
+// is 2.6 %), the fused loop of several terms against the
+// sum of their loops one by one (the fusion changes nothing but round-off), the mixture's pair
+// forces evaluated from both sides of a pair (the same number with the opposite sign, bit for
+// bit), and what a term list declares: the columns a pair copy holds and the report's names.
+
+#include "core/Dictionary.h"
+#include "core/Registry.h"
+#include "models/kernels/Kernel.h"
+#include "models/kernels/KernelTable.h"
+#include "terms/mixture/DarcyDrag.h"
+#include "terms/mixture/PressureExchange.h"
+#include "terms/soil/StressDivergence.h"
+#include "terms/soil/VelocityGradient.h"
+#include "terms/water/Continuity.h"
+#include "terms/water/DensityDiffusion.h"
+#include "terms/water/MixturePressureGradient.h"
+#include "terms/water/MonaghanViscosity.h"
+#include "terms/water/MorrisViscosity.h"
+#include "terms/water/PressureGradient.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+using namespace tfsph;
+
+namespace {
+
+constexpr double kDx = 0.01, kRho = 1000.0;
+constexpr int kSide = 11; // 11 x 11; particle kCentre lies one support (5 dx) from any edge
+constexpr std::size_t kCentre = 60;
+
+KernelTable wendland() {
+    auto d = Dictionary::fromString("type: WendlandC2", "test");
+    const auto kernel = Registry<Kernel>::instance().create(d);
+    return KernelTable(*kernel, 2.5 * kDx, 2);
+}
+
+std::vector<Vec<2>> lattice() {
+    std::vector<Vec<2>> x;
+    for (int b = 0; b < kSide; ++b)
+        for (int a = 0; a < kSide; ++a) x.push_back(Vec<2>(a * kDx, b * kDx));
+    return x;
+}
+
+/// Every particle but i, as a neighbour list.
+std::vector<std::uint32_t> othersThan(std::size_t i) {
+    std::vector<std::uint32_t> js;
+    for (std::uint32_t j = 0; j < kSide * kSide; ++j)
+        if (j != i) js.push_back(j);
+    return js;
+}
+
+PairConstants<2> waterConstants(const KernelTable& t) {
+    PairConstants<2> k{t.floatSamples(),
+                       t.radius2(),
+                       static_cast<float>(t.h()),
+                       static_cast<float>(0.01 * t.h() * t.h()),
+                       0.1f,
+                       0.0f,
+                       1e-6f,
+                       static_cast<float>(2.0 * 0.1 * t.h() * 20.0),
+                       {},
+                       {},
+                       {},
+                       false};
+    for (int d = 0; d < 2; ++d) {
+        k.hydro[d] = 0.0f;
+        k.period[d] = 0.0;
+        k.half[d] = std::numeric_limits<double>::infinity();
+    }
+    return k;
+}
+
+/// A water lattice with velocity v(x), density rho(x) and pressure p(x), every column held.
+template <class V, class R, class P>
+PairFields<2> waterLattice(V velocity, R density, P pressure, bool volumeForm = false) {
+    const auto x = lattice();
+    PairFields<2> f;
+    f.resize(x.size(), ~0u, true);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const Vec<2> v = velocity(x[i]);
+        const double rho = density(x[i]);
+        f.set(i, x[i], v, &v, rho, kRho, pressure(x[i]), 20.0, rho * kDx * kDx, volumeForm);
+    }
+    f.invRhoTilde.assign(x.size(), static_cast<float>(1.0 / kRho));
+    return f;
+}
+
+template <class Terms> FluidSums<2> waterSums(const PairFields<2>& f, const KernelTable& t) {
+    PairParticle<2> i;
+    for (int d = 0; d < 2; ++d) i.x[d] = f.x[d][kCentre], i.v[d] = f.v[d][kCentre];
+    i.rho = f.rho[kCentre], i.drho = f.drho[kCentre], i.pr = f.pr[kCentre], i.c = f.c[kCentre];
+    i.invRhoTilde = f.invRhoTilde[kCentre];
+    const auto js = othersThan(kCentre);
+    FluidSums<2> sums;
+    waterNeighbours<2, false, Terms>(i, f, js.data(), js.size(), waterConstants(t), sums);
+    return sums;
+}
+
+Vec<2> still(const Vec<2>&) {
+    return Vec<2>::Zero();
+}
+double uniform(const Vec<2>&) {
+    return kRho;
+}
+
+} // namespace
+
+TEST(Terms, ContinuityIsMinusRhoTimesTheDivergence) {
+    // Reference: d rho / dt = -rho div v for v = (a x, b y). Metric: the centre's rate.
+    // Tolerance: 1 %.
+    const double a = 0.3, b = -0.7;
+    const auto f = waterLattice([&](const Vec<2>& x) { return Vec<2>(a * x[0], b * x[1]); },
+                                uniform, [](const Vec<2>&) { return 0.0; });
+    const auto sums = waterSums<TermList<term::Continuity>>(f, wendland());
+    EXPECT_NEAR(sums.drho, -kRho * (a + b), 0.01 * kRho * std::abs(a + b));
+}
+
+TEST(Terms, PressureGradientOfALinearPressureIsItsGradientOverRho) {
+    // Reference: dv/dt = -grad p / rho for p = p0 + G.x, both forms; the volume form's
+    // pressure-gradient sum is G itself. Tolerance: 1 % of |G|.
+    const Vec<2> G(3000.0, -9810.0);
+    auto p = [&](const Vec<2>& x) { return 1e4 + G.dot(x); };
+    const KernelTable t = wendland();
+    const auto f = waterLattice(still, uniform, p);
+    const auto sums = waterSums<TermList<term::PressureGradient>>(f, t);
+    const auto fv = waterLattice(still, uniform, p, true);
+    const auto vol = waterSums<TermList<term::MixturePressureGradient>>(fv, t);
+    for (int d = 0; d < 2; ++d) {
+        EXPECT_NEAR(sums.a[d], -G[d] / kRho, 0.01 * G.norm() / kRho) << d;
+        EXPECT_NEAR(vol.a[d], -G[d] / kRho, 0.01 * G.norm() / kRho) << d;
+        EXPECT_NEAR(vol.g[d], G[d], 0.01 * G.norm()) << d;
+    }
+}
+
+TEST(Terms, TheFusedLoopIsTheSumOfItsTerms) {
+    // Every water term fused in one loop against each term's own loop, summed: equal to the
+    // round-off of single precision (1e-5 of the terms' magnitude).
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto v = [&](const Vec<2>&) { return Vec<2>(u(rng), u(rng)); };
+    auto rho = [&](const Vec<2>&) { return kRho * (1.0 + 0.01 * u(rng)); };
+    auto p = [&](const Vec<2>&) { return 2000.0 * (1.0 + u(rng)); };
+    const auto f = waterLattice(v, rho, p);
+    const KernelTable t = wendland();
+    using namespace term;
+    const auto fused = waterSums<TermList<Continuity, PressureGradient, MonaghanViscosity,
+                                          MorrisViscosity, DensityDiffusion>>(f, t);
+    FluidSums<2> parts;
+    double scale = 0.0;
+    auto add = [&](const FluidSums<2>& s) {
+        for (int d = 0; d < 2; ++d) parts.a[d] += s.a[d], scale += std::abs(s.a[d]);
+        parts.drho += s.drho;
+        parts.mu = std::max(parts.mu, s.mu);
+    };
+    add(waterSums<TermList<Continuity>>(f, t));
+    add(waterSums<TermList<PressureGradient>>(f, t));
+    add(waterSums<TermList<MonaghanViscosity>>(f, t));
+    add(waterSums<TermList<MorrisViscosity>>(f, t));
+    add(waterSums<TermList<DensityDiffusion>>(f, t));
+    ASSERT_GT(scale, 0.0);
+    for (int d = 0; d < 2; ++d) EXPECT_NEAR(fused.a[d], parts.a[d], 1e-5 * scale) << d;
+    EXPECT_NEAR(fused.drho, parts.drho, 1e-5 * std::abs(parts.drho) + 1e-9);
+    EXPECT_EQ(fused.mu, parts.mu);
+    EXPECT_GT(fused.mu, 0.0);
+}
+
+namespace {
+
+/// A soil lattice with velocity v(x) and stress sigma(x) (2D in-plane), rho uniform.
+struct SoilLattice {
+    std::vector<Vec<2>> x, v;
+    std::vector<double> m, rho;
+    std::vector<SoilMatrix<2>> S, R;
+    SoilNeighbours<2> neighbours() const {
+        return {x.data(), v.data(), m.data(), rho.data(), S.data(), R.data(), {}, 3};
+    }
+};
+
+template <class V, class Sigma> SoilLattice soilLattice(V velocity, Sigma stress) {
+    SoilLattice s;
+    s.x = lattice();
+    for (const auto& xi : s.x) {
+        s.v.push_back(velocity(xi));
+        s.m.push_back(2000.0 * kDx * kDx);
+        s.rho.push_back(2000.0);
+        s.S.push_back(stress(xi) / (2000.0 * 2000.0));
+        s.R.push_back(SoilMatrix<2>::Zero());
+    }
+    return s;
+}
+
+template <class Terms> SoilAccumulator<2> soilSums(const SoilLattice& s, const KernelTable& t) {
+    const SoilConstants<2, false> k{&t,
+                                    PeriodicImage<2, false>(Grid<2>{}),
+                                    t.radius2(),
+                                    t.h(),
+                                    0.01 * t.h() * t.h(),
+                                    0.1,
+                                    0.0,
+                                    100.0,
+                                    1.0,
+                                    4,
+                                    0.0};
+    const SoilParticle<2> i{s.x[kCentre], s.v[kCentre], s.rho[kCentre],
+                            s.S[kCentre], s.R[kCentre], {}};
+    const auto js = othersThan(kCentre);
+    SoilAccumulator<2> acc;
+    soilNeighbours<2, false, Terms>(i, s.neighbours(), js.data(), js.size(), k, acc);
+    return acc;
+}
+
+} // namespace
+
+TEST(Terms, VelocityGradientAndStressDivergenceOfLinearFields) {
+    // References: grad v of v = A x is A; the acceleration of sigma_xx = s x, sigma_xy = q y is
+    // (s + q, 0) / rho. Tolerance: 1 % of the largest entry.
+    SoilMatrix<2> A;
+    A << 0.2, -0.5, 0.9, 0.4;
+    const double sx = 4e5, qy = -1e5;
+    auto stress = [&](const Vec<2>& x) {
+        SoilMatrix<2> s;
+        s << sx * x[0], qy * x[1], qy * x[1], -2e4;
+        return s;
+    };
+    const auto s = soilLattice([&](const Vec<2>& x) { return Vec<2>(A * x); }, stress);
+    const KernelTable t = wendland();
+    const auto g = soilSums<TermList<term::VelocityGradient>>(s, t);
+    for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) EXPECT_NEAR(g.gradV[a][b], A(a, b), 0.01 * 0.9) << a << b;
+    const auto f = soilSums<TermList<term::StressDivergence>>(s, t);
+    EXPECT_NEAR(f.a[0], (sx + qy) / 2000.0, 0.01 * sx / 2000.0);
+    EXPECT_NEAR(f.a[1], 0.0, 0.01 * sx / 2000.0);
+}
+
+TEST(Terms, MixturePairForcesAreEachOthersReactionBitForBit) {
+    // A water particle and a soil particle: the drag and the pressure exchange that each side
+    // computes are the same numbers with opposite signs (momentum conserved to round-off).
+    const KernelTable t = wendland();
+    const MixtureConstants<2, false> k{&t, PeriodicImage<2, false>(Grid<2>{})};
+    const Vec<2> xw(0.0031, -0.0047), xs(0.0, 0.0), vw(0.3, -0.1), vs(-0.05, 0.02);
+    const Vec<2> gradP(123.4, -9876.5);
+    const double mw = 0.4 * 1000 * kDx * kDx, rw = 400.0, ms = 0.6 * 2650 * kDx * kDx, rs = 1590.0,
+                 cd = 1.7e6, phiS = 0.6, pw = 1500.0;
+    const MixtureWaterSource<2> water{&xw, &vw, &mw, &rw, &pw, &cd, &gradP};
+    const MixtureSoilSource<2> soil{&xs, &vs, &ms, &rs, &phiS};
+    const MixtureWater<2> a{xw, vw, mw / rw, pw, cd, gradP};
+    const MixtureSoil<2> i{xs, vs, ms / rs, 0.0, phiS};
+    const std::uint32_t j0 = 0;
+    using Both = TermList<term::DarcyDrag, term::PressureExchange>;
+    MixtureSums<2> onWater, onSoil;
+    mixtureNeighbours<2, false, Both>(a, soil, &j0, 1, k, onWater);
+    mixtureNeighbours<2, false, Both>(i, water, &j0, 1, k, onSoil);
+    ASSERT_NE(onSoil.force[0], 0.0);
+    for (int d = 0; d < 2; ++d) EXPECT_EQ(onWater.force[d], -onSoil.force[d]) << d;
+}
+
+TEST(Terms, AListDeclaresWhatItReadsAndNamesItsTerms) {
+    // A scene pays only for what it enables: the pair copy of a loop without viscosity holds
+    // no density, sound speed or laminar velocity; the report lists the loop's terms.
+    using Plain = TermList<term::Continuity, term::PressureGradient, term::SignalSpeed,
+                           Optional<false, term::MorrisViscosity>>;
+    PairFields<2> f;
+    f.resize(10, Plain::reads, true);
+    EXPECT_EQ(f.m.size(), 10u);
+    EXPECT_EQ(f.pr.size(), 10u);
+    EXPECT_TRUE(f.rho.empty());
+    EXPECT_TRUE(f.c.empty());
+    EXPECT_TRUE(f.vLam[0].empty());
+    EXPECT_TRUE(f.drho.empty());
+    EXPECT_EQ(Plain::writes, sum::densityRate | sum::acceleration | sum::timeStep);
+    EXPECT_EQ(Plain::names(),
+              (std::vector<std::string>{"continuity (Eq. 1)", "pressure gradient (Eq. 18)"}));
+    using Viscous = TermList<term::Continuity, term::MonaghanViscosity, term::MorrisViscosity>;
+    f.resize(10, Viscous::reads, true);
+    EXPECT_EQ(f.rho.size(), 10u);
+    EXPECT_EQ(f.c.size(), 10u);
+    EXPECT_EQ(f.vLam[1].size(), 10u);
+}
