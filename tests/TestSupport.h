@@ -86,6 +86,22 @@ inline std::string fallingColumn(const std::string& name, const std::string& esc
     return dir;
 }
 
+/// fallingColumn's 200 particles beside a wall plate (2 layers at its left) whose overflow
+/// condition removes every particle below y = 0.02 m, long before any reaches the domain's
+/// bottom at y = -0.1 m: its 4 lowest rows before the first step, then a row every few steps.
+inline std::string drainingColumn(const std::string& name) {
+    std::string dir = fallingColumn(name, "stop");
+    std::ofstream(dir + "/constant/geometry")
+        << "dimension: 2\nparticleSpacing: 0.0057\n"
+           "domain: {min: [-0.03, -0.1], max: [0.09, 0.15]}\n"
+           "blocks:\n  - {name: column, phase: water, shape: box, min: [0, 0], max: [0.05715, "
+           "0.1143]}\n"
+           "walls:\n  - {name: outlet, shape: box, min: [-0.0171, 0], max: [-0.0057, 0.1143]}\n";
+    std::ofstream(dir + "/constant/boundaryConditions")
+        << "outlet: {type: overflow, removeBeyond: [{point: [0, 0.02], normal: [0, -1]}]}\n";
+    return dir;
+}
+
 /// A dry soil column (Drucker-Prager, 300 particles in 2D) collapsing in a tank, 2D or 3D.
 inline std::string soilColumn(const std::string& name, int dimension) {
     std::string dir = copyTutorial("damBreak2D", name);

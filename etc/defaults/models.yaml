@@ -49,6 +49,7 @@ artificialStress:
   MonaghanGray: {epsilon: 0.3, exponent: 4}   # epsilon [-], exponent n [-] (Gray et al. 2001)
 boundaryCondition:
   dynamic: {clampDensity: true, noSlip: true}
+  overflow: {clampDensity: true, noSlip: true}   # removeBeyond: [{point, normal}] required
 shape:
   box: {}                    # min, max [m] required
   tank: {layers: 0, open: []}   # min, max [m] inner box; layers 0 = enough to cover the kernel support

@@ -1,11 +1,22 @@
 #pragma once
 // Boundary conditions of wall particle sets (constant/boundaryConditions, one entry per wall
-// set named in constant/geometry).
+// set named in constant/geometry). A condition says how the phases interact with its wall
+// particles in the pair loops (WallInteraction), and may hook into the scene: fields it adds to
+// its wall set, particles it inserts into or removes from the phases before each step (an
+// inlet, an overflow), its report line and the state it keeps across a restart. The scene
+// holds one condition per wall set and calls it once per step, never per particle or pair.
 
+#include "core/CellList.h"
+#include "core/Field.h"
+#include "core/ParticleSet.h"
+
+#include <string>
 #include <vector>
 
 namespace tfsph {
 
+class CheckpointReader;
+class CheckpointWriter;
 class Dictionary;
 
 /// How a fluid phase interacts with a set of wall particles in the fused pair loop.
@@ -17,11 +28,37 @@ struct WallInteraction {
     std::vector<bool> actsOn;
 };
 
+/// What a condition may change before a step.
+template <int D> struct BoundaryStep {
+    std::vector<std::string> phaseNames;
+    std::vector<ParticleSet<D>*> phases; ///< the scene's phases, by index
+    const std::vector<bool>& actsOn;     ///< the phases the condition's wall set acts on
+    ParticleSet<D>& wall;                ///< the condition's own wall set
+    const Grid<D>& grid;
+    double time;   ///< the clock at the start of the step [s]
+    double dx;     ///< the particle spacing [m]
+    Index& nextId; ///< the next free particle id, for inserted particles
+};
+
 class BoundaryCondition {
 public:
     static const char* category() { return "boundaryCondition"; }
     virtual ~BoundaryCondition() = default;
     virtual WallInteraction interaction() const = 0;
+    /// Called once with the scene's dimension, before any other hook: reads the keys whose
+    /// size depends on it (points, normals).
+    virtual void configure(int /*dimension*/) {}
+    /// Fields the condition adds to its wall set, besides those the materials declare.
+    virtual std::vector<FieldSpec> wallFields() const { return {}; }
+    /// Before every step: particles inserted into or removed from the phases (ParticleSet
+    /// append, remove). True when a set changed size (the scene then rebuilds its lists).
+    virtual bool beforeStep(BoundaryStep<2>&) { return false; }
+    virtual bool beforeStep(BoundaryStep<3>&) { return false; }
+    /// A line of the scene report beyond the condition's type ("" for none).
+    virtual std::string describe() const { return ""; }
+    /// State outside the particle fields that outlives a step, as records under `prefix`.
+    virtual void saveState(CheckpointWriter&, const std::string&) const {}
+    virtual void loadState(CheckpointReader&, const std::string&) {}
 };
 
 } // namespace tfsph

@@ -158,6 +158,7 @@ void Scene<D>::buildWalls(const Dictionary& geometry, const Dictionary& bcs,
     walls_ = std::move(walls.sets);
     wallInteraction_ = std::move(walls.interaction);
     wallBcNames_ = std::move(walls.bcNames);
+    conditions_ = std::move(walls.conditions);
     for (auto& w : walls_) {
         for (auto& p : phases_)
             for (const auto& f : p.material->wallFields()) w.declare(f);
@@ -261,10 +262,13 @@ template <int D> double Scene<D>::estimatedTimeStep() const {
 }
 
 template <int D> void Scene<D>::stateChanged() {
+    bool removed = false;
     for (auto& p : phases_) {
         for (auto& xi : p.set.position()) grid_.wrap(xi);
-        if (checks_.removeEscaped) removeEscaped(p.set, "phase", grid_);
+        if (checks_.removeEscaped) removed = removeEscaped(p.set, "phase", grid_) > 0 || removed;
     }
+    // The interactions' passes below read the lists of the sets as they now are.
+    if (removed) lists_.update();
     checkParticles();
     for (std::size_t k = 0; k < interactions_.size(); ++k) {
         CoupledState<D> s = coupled(k);
@@ -301,6 +305,12 @@ template <int D> double Scene<D>::advance(double dtMax) {
     const double ratesBefore = times_.rateSeconds();
     const double requested = requestedTimeStep();
     const bool fixed = requested > 0 && requested < dtMax;
+    if (boundariesBeforeStep()) {
+        // The interactions' passes before the step read the lists of the new sets.
+        ScopedPhase t(times_, Phase::neighbours);
+        lists_.update();
+        stateChanged();
+    }
     for (std::size_t k = 0; k < interactions_.size(); ++k) {
         CoupledState<D> s = coupled(k);
         interactions_[k].model->beforeStep(s, step_);
@@ -316,6 +326,20 @@ template <int D> double Scene<D>::advance(double dtMax) {
     ++steps_;
     ++step_;
     return dt;
+}
+
+/// The boundary conditions' particles inserted or removed before the step; true when a phase
+/// changed size. The neighbour lists notice the change and are rebuilt at the next evaluation.
+template <int D> bool Scene<D>::boundariesBeforeStep() {
+    std::vector<ParticleSet<D>*> sets;
+    for (auto& p : phases_) sets.push_back(&p.set);
+    bool changed = false;
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        BoundaryStep<D> step{
+            phaseNames(), sets, wallInteraction_[w].actsOn, walls_[w], grid_, time_, dx_, nextId_};
+        changed = conditions_[w]->beforeStep(step) || changed;
+    }
+    return changed;
 }
 
 template <int D> void Scene<D>::reportReducedStep(double dt, double requested) {
@@ -406,6 +430,11 @@ template <int D> std::vector<std::string> Scene<D>::describe() const {
         out.insert(out.end(), lines.begin(), lines.end());
         out.push_back(fmt::format("  {} fields: {}", p.name, fieldList(p.set)));
     }
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        const std::string line = conditions_[w]->describe();
+        if (!line.empty())
+            out.push_back(fmt::format("  {} ({}): {}", walls_[w].name(), wallBcNames_[w], line));
+    }
     for (const auto& in : interactions_) {
         const auto lines = in.model->describe(fmt::format(
             "{} ({}, {} + {})", in.name, in.type, phases_[in.fluid].name, phases_[in.solid].name));
@@ -434,6 +463,8 @@ template <int D> void Scene<D>::saveState(CheckpointWriter& out) const {
     lists_.save(out, "Scene.neighbourLists");
     for (const auto& p : phases_) p.material->saveState(out, "Scene." + p.name);
     for (const auto& in : interactions_) in.model->saveState(out, "Scene." + in.name);
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        conditions_[w]->saveState(out, "Scene." + walls_[w].name());
 }
 
 template <int D> void Scene<D>::loadState(CheckpointReader& in) {
@@ -448,6 +479,8 @@ template <int D> void Scene<D>::loadState(CheckpointReader& in) {
     lists_.load(in, "Scene.neighbourLists");
     for (auto& p : phases_) p.material->loadState(in, "Scene." + p.name);
     for (auto& i : interactions_) i.model->loadState(in, "Scene." + i.name);
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        conditions_[w]->loadState(in, "Scene." + walls_[w].name());
 }
 
 template <int D> std::string Scene<D>::timeStepLimit() const {

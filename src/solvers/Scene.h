@@ -46,6 +46,8 @@ public:
     ParticleSet<D>& phase(std::size_t k = 0) { return phases_[k].set; }
     const ParticleSet<D>& phase(std::size_t k = 0) const { return phases_[k].set; }
     std::vector<ParticleSet<D>>& walls() { return walls_; }
+    /// The boundary condition of wall set w.
+    const BoundaryCondition& condition(std::size_t w) const { return *conditions_[w]; }
     const Grid<D>& grid() const { return grid_; }
     /// Time spent in each stage so far (neighbour lists, pair loops, integration, output).
     const PhaseTimes& phaseTimes() const { return times_; }
@@ -87,6 +89,7 @@ private:
     double requestedTimeStep() const;
     void reportReducedStep(double dt, double requested);
     void checkParticles() const;
+    bool boundariesBeforeStep();
 
     ParticleChecks checks_;
     VtkFormat vtkFormat_;
@@ -100,6 +103,7 @@ private:
     std::vector<ParticleSet<D>> walls_;
     std::vector<WallInteraction> wallInteraction_;
     std::vector<std::string> wallBcNames_;
+    std::vector<std::unique_ptr<BoundaryCondition>> conditions_; ///< one per wall set
     /// Sets: the phases 0 .. P-1, then wall set w as P + w.
     NeighbourLists<D> lists_;
     Index nextId_ = 0;

@@ -107,11 +107,13 @@ WallSets<D> buildWallSets(const Dictionary& geometry, const Dictionary& bcs,
                 name,
                 fmt::format("wall set '{}' (constant/geometry) has no boundary condition", name));
         Dictionary bc = bcs.sub(name);
-        WallInteraction interaction =
-            Registry<BoundaryCondition>::instance().create(bc)->interaction();
+        out.conditions.push_back(Registry<BoundaryCondition>::instance().create(bc));
+        out.conditions.back()->configure(D);
+        WallInteraction interaction = out.conditions.back()->interaction();
         interaction.actsOn = wallPhases(bc, phases);
         out.interaction.push_back(interaction);
         out.bcNames.push_back(bc.get<std::string>("type"));
+        for (const auto& f : out.conditions.back()->wallFields()) out.sets.back().declare(f);
     }
     return out;
 }

@@ -52,6 +52,7 @@ template <int D> struct WallSets {
     std::vector<ParticleSet<D>> sets;
     std::vector<WallInteraction> interaction;
     std::vector<std::string> bcNames;
+    std::vector<std::unique_ptr<BoundaryCondition>> conditions; ///< one per set
 };
 
 /// Generates every entry of constant/geometry's `walls` with its boundary condition and the

@@ -152,6 +152,21 @@ std::vector<BrokenCase> corpus() {
         {"schemesOfAnUnknownInteraction",
          [](auto d) { set(d, "system/sphSchemes", "interactions", "{mix: {dragNumber: 1}}"); },
          {"system/sphSchemes:", "interactions.mix", "no interaction", "none"}},
+        {"overflowWithoutPlanes",
+         [](auto d) { set(d, "constant/boundaryConditions", "walls", "{type: overflow}"); },
+         {"constant/boundaryConditions:", "walls.removeBeyond", "required"}},
+        {"overflowPlaneWithZeroNormal",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "walls",
+                 "{type: overflow, removeBeyond: [{point: [0, 0.3], normal: [0, 0]}]}");
+         },
+         {"constant/boundaryConditions:", "removeBeyond[0].normal", "must not be zero"}},
+        {"overflowPlaneOfAnotherDimension",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "walls",
+                 "{type: overflow, removeBeyond: [{point: [0, 0.3, 0], normal: [0, 1, 0]}]}");
+         },
+         {"constant/boundaryConditions:", "removeBeyond[0].point", "2 numbers"}},
         {"unknownShape",
          [](auto d) { set(d, "constant/geometry", "blocks[0].shape", "circle"); },
          {"constant/geometry:", "unknown shape 'circle'", "box, tank"}},

@@ -73,6 +73,10 @@ TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsMixture2D) {
     expectOneChecksum(test::submergedColumn("checksumMixture2D"), 100);
 }
 
+TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsOverflow2D) {
+    expectOneChecksum(test::drainingColumn("determinismOverflow"), 70);
+}
+
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical2D) {
     auto dir = test::copyTutorial("damBreak2D", "determinism2D");
     test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");

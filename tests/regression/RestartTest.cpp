@@ -90,6 +90,13 @@ TEST(Restart, ResumedMixtureSceneIsBitwiseIdentical2D) {
     expectSameAfterRestart(test::submergedColumn("restartMixture2D"), 23, 60);
 }
 
+// A boundary condition that removes particles before each step (an overflow), and its counters.
+TEST(Restart, ResumedSceneIsBitwiseIdenticalWhileAnOverflowRemoves) {
+    auto n = expectSameAfterRestart(test::drainingColumn("restartOverflow"), 35, 70);
+    EXPECT_LT(n[1], n[0]) << "particles must have been removed before the checkpoint";
+    EXPECT_LT(n[2], n[1]) << "and after it";
+}
+
 /// The time loop: maxSteps `split`, then `-restart latest` to `total`, against one run to
 /// `total` in another directory: same state, same .pvd, same last .vtp files.
 TEST(Restart, ResumedTimeLoopWritesTheSameSeries) {
