@@ -166,7 +166,7 @@ std::vector<BrokenCase> corpus() {
              set(d, "constant/boundaryConditions", "walls",
                  "{type: overflow, removeBeyond: [{point: [0, 0.3, 0], normal: [0, 1, 0]}]}");
          },
-         {"constant/boundaryConditions:", "removeBeyond[0].point", "2 numbers"}},
+         {"constant/boundaryConditions:", "removeBeyond[0].normal", "2 numbers"}},
         {"unknownShape",
          [](auto d) { set(d, "constant/geometry", "blocks[0].shape", "circle"); },
          {"constant/geometry:", "unknown shape 'circle'", "box, tank"}},
