@@ -51,7 +51,9 @@ public:
     /// Fields the condition adds to its wall set, besides those the materials declare.
     virtual std::vector<FieldSpec> wallFields() const { return {}; }
     /// Before every step: particles inserted into or removed from the phases (ParticleSet
-    /// append, remove). True when a set changed size (the scene then rebuilds its lists).
+    /// append, remove). True when a set changed size (the scene then rebuilds its lists). An
+    /// inserted particle needs every field of its set set by the condition (the integrator's
+    /// copies such as velocityPrevious included): copy them from the particle it stands for.
     virtual bool beforeStep(BoundaryStep<2>&) { return false; }
     virtual bool beforeStep(BoundaryStep<3>&) { return false; }
     /// A line of the scene report beyond the condition's type ("" for none).

@@ -54,7 +54,7 @@ template <int D> bool Overflow::remove(BoundaryStep<D>& s) {
         const auto& x = set.position();
         const auto& m = set.scalar("mass");
         std::vector<char> out(set.size(), 0);
-        long count = 0;
+        std::int64_t count = 0;
         double mass = 0.0;
         for (std::size_t i = 0; i < set.size(); ++i)
             if (beyond<D>(x[i])) out[i] = 1, ++count, mass += m[i];
@@ -87,7 +87,7 @@ void Overflow::saveState(CheckpointWriter& out, const std::string& prefix) const
 }
 
 void Overflow::loadState(CheckpointReader& in, const std::string& prefix) {
-    removedCount_ = in.array<long>(prefix + ".removedCount");
+    removedCount_ = in.array<std::int64_t>(prefix + ".removedCount");
     removedMass_ = in.doubles(prefix + ".removedMass");
 }
 

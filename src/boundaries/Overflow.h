@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <vector>
 
 namespace tfsph {
@@ -25,7 +26,7 @@ public:
     void loadState(CheckpointReader& in, const std::string& prefix) override;
 
     /// Particles and mass removed since t = 0, per phase of the scene (by index).
-    const std::vector<long>& removedCount() const { return removedCount_; }
+    const std::vector<std::int64_t>& removedCount() const { return removedCount_; }
     const std::vector<double>& removedMass() const { return removedMass_; }
 
 private:
@@ -41,7 +42,7 @@ private:
     std::vector<Plane> planes_;
     int dimension_ = 3;
     WallInteraction interaction_;
-    std::vector<long> removedCount_;
+    std::vector<std::int64_t> removedCount_;
     std::vector<double> removedMass_;
 };
 

@@ -307,8 +307,10 @@ template <int D> double Scene<D>::advance(double dtMax) {
     const bool fixed = requested > 0 && requested < dtMax;
     if (boundariesBeforeStep()) {
         // The interactions' passes before the step read the lists of the new sets.
-        ScopedPhase t(times_, Phase::neighbours);
-        lists_.update();
+        {
+            ScopedPhase t(times_, Phase::neighbours);
+            lists_.update();
+        }
         stateChanged();
     }
     for (std::size_t k = 0; k < interactions_.size(); ++k) {
@@ -464,7 +466,7 @@ template <int D> void Scene<D>::saveState(CheckpointWriter& out) const {
     for (const auto& p : phases_) p.material->saveState(out, "Scene." + p.name);
     for (const auto& in : interactions_) in.model->saveState(out, "Scene." + in.name);
     for (std::size_t w = 0; w < walls_.size(); ++w)
-        conditions_[w]->saveState(out, "Scene." + walls_[w].name());
+        conditions_[w]->saveState(out, "Scene.boundary." + walls_[w].name());
 }
 
 template <int D> void Scene<D>::loadState(CheckpointReader& in) {
@@ -480,7 +482,7 @@ template <int D> void Scene<D>::loadState(CheckpointReader& in) {
     for (auto& p : phases_) p.material->loadState(in, "Scene." + p.name);
     for (auto& i : interactions_) i.model->loadState(in, "Scene." + i.name);
     for (std::size_t w = 0; w < walls_.size(); ++w)
-        conditions_[w]->loadState(in, "Scene." + walls_[w].name());
+        conditions_[w]->loadState(in, "Scene.boundary." + walls_[w].name());
 }
 
 template <int D> std::string Scene<D>::timeStepLimit() const {
