@@ -64,6 +64,15 @@ struct NoTerm {
     template <class... Args> static void add(const Args&...) {}
 };
 
+/// Calls f(std::integral_constant<bool, b>): how a material turns a case's switch into the
+/// instantiation of a loop, once per set pair and rate evaluation, never per pair.
+template <class F> void withBool(bool b, F&& f) {
+    if (b)
+        f(std::true_type{});
+    else
+        f(std::false_type{});
+}
+
 /// Term T where the case enables it, NoTerm otherwise.
 template <bool on, class T> using Optional = std::conditional_t<on, T, NoTerm>;
 

@@ -189,13 +189,6 @@ template <bool AV, bool AVW, bool AS, bool DIFF> struct SoilSelection {
                            Optional<AVW, term::SoilArtificialViscosity>>;
 };
 
-template <class F> void withBool(bool b, F&& f) {
-    if (b)
-        f(std::true_type{});
-    else
-        f(std::false_type{});
-}
-
 /// Calls f(PER, SoilSelection<...>{}) for the case: the one dispatch from the selection to a
 /// loop, once per rate evaluation, never per pair. (AVW without AV is not a case: av.walls only
 /// matters where the viscosity is active.)

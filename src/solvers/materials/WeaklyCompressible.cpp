@@ -103,15 +103,6 @@ void WeaklyCompressible<D>::start(ParticleSet<D>& phase, std::vector<ParticleSet
     maxMu_.assign(phase.size(), 0.0);
 }
 
-/// Calls f(std::integral_constant<bool, b>): the instantiation of a loop is picked once per
-/// set pair and rate evaluation, never per pair.
-template <class F> static void withBool(bool b, F&& f) {
-    if (b)
-        f(std::true_type{});
-    else
-        f(std::false_type{});
-}
-
 namespace {
 
 /// The water's terms, assembled from the case's selection: artificial viscosity (AV), laminar
