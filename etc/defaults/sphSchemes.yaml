@@ -20,3 +20,4 @@ interactionTypes:                      # the defaults of an interaction's scheme
   twoFluidMixture:
     volumeFractionReinitialisation: 40 # [steps] phi_l by Eq. 23 every N steps (Eq. 24 between); 0 = never
     dragNumber: 1.0                    # [-] dt <= dragNumber / drag relaxation rate, in (0, 10); explicit drag is stable below 2
+    volumeFraction: normalised         # normalised | sum: Eq. 23 over the soil's kernel sum inside the mixture (no lattice error), or the paper's sum

@@ -43,6 +43,7 @@ inline constexpr unsigned solidFraction = 1u << 13;
 inline constexpr unsigned liquidFraction = 1u << 14;
 inline constexpr unsigned porePressure = 1u << 15;
 inline constexpr unsigned dragCoefficient = 1u << 16;
+inline constexpr unsigned densityRate = 1u << 17; ///< d rho / dt (the soil's, Eq. 24 normalised)
 } // namespace column
 
 /// The per-particle sums a term adds to.
@@ -55,6 +56,7 @@ inline constexpr unsigned velocityGradient = 1u << 4;
 inline constexpr unsigned stressRate = 1u << 5;
 inline constexpr unsigned kernelSum = 1u << 6; ///< Shepard sums (walls)
 inline constexpr unsigned liquidFractionRate = 1u << 7;
+inline constexpr unsigned volumeSum = 1u << 8; ///< the solid and soil volume sums of Eq. 23
 } // namespace sum
 
 /// A term left out by the case: adds nothing, reads nothing, and compiles away.

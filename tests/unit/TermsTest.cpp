@@ -4,7 +4,10 @@
 // is 2.6 %), the fused loop of several terms against the
 // sum of their loops one by one (the fusion changes nothing but round-off), the mixture's pair
 // forces evaluated from both sides of a pair (the same number with the opposite sign, bit for
-// bit), and what a term list declares: the columns a pair copy holds and the report's names.
+// bit), Eq. 23 normalised by the soil's kernel sum (flat on the soil's lattice for any offset of
+// the water particle, about half the soil at the mixture's edge, none beyond it) and its rate
+// (Eq. 24) against the time derivative of Eq. 23, and what a term list declares: the columns a
+// pair copy holds and the report's names.
 
 #include "core/Dictionary.h"
 #include "core/Registry.h"
@@ -12,6 +15,10 @@
 #include "models/kernels/KernelTable.h"
 #include "terms/mixture/DarcyDrag.h"
 #include "terms/mixture/PressureExchange.h"
+#include "terms/mixture/SoilVolumeRate.h"
+#include "terms/mixture/SoilVolumeSummation.h"
+#include "terms/mixture/VolumeFractionNormalisation.h"
+#include "terms/mixture/VolumeFractionRate.h"
 #include "terms/soil/StressDivergence.h"
 #include "terms/soil/VelocityGradient.h"
 #include "terms/water/Continuity.h"
@@ -24,6 +31,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -249,7 +257,7 @@ TEST(Terms, MixturePairForcesAreEachOthersReactionBitForBit) {
     const double mw = 0.4 * 1000 * kDx * kDx, rw = 400.0, ms = 0.6 * 2650 * kDx * kDx, rs = 1590.0,
                  cd = 1.7e6, phiS = 0.6, pw = 1500.0;
     const MixtureWaterSource<2> water{&xw, &vw, &mw, &rw, &pw, &cd, &gradP};
-    const MixtureSoilSource<2> soil{&xs, &vs, &ms, &rs, &phiS};
+    const MixtureSoilSource<2> soil{&xs, &vs, &ms, &rs, &phiS, nullptr};
     const MixtureWater<2> a{xw, vw, mw / rw, pw, cd, gradP};
     const MixtureSoil<2> i{xs, vs, ms / rs, 0.0, phiS};
     const std::uint32_t j0 = 0;
@@ -259,6 +267,115 @@ TEST(Terms, MixturePairForcesAreEachOthersReactionBitForBit) {
     mixtureNeighbours<2, false, Both>(i, water, &j0, 1, k, onSoil);
     ASSERT_NE(onSoil.force[0], 0.0);
     for (int d = 0; d < 2; ++d) EXPECT_EQ(onWater.force[d], -onSoil.force[d]) << d;
+}
+
+namespace {
+
+/// A soil lattice of 21 x 21 particles of spacing kDx (x, y in [0, 20 dx]), phi_s near 0.6, and
+/// what Eq. 23 and Eq. 24 sum over it at a water particle.
+struct MixtureLattice {
+    static constexpr double kGrain = 2650.0;
+    std::vector<Vec<2>> x, v;
+    std::vector<double> m, rho, phi, rhoRate;
+    explicit MixtureLattice(double jitter) {
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (int b = 0; b <= 20; ++b)
+            for (int a = 0; a <= 20; ++a) {
+                x.push_back(Vec<2>(a * kDx, b * kDx));
+                v.push_back(Vec<2>(0.1 * u(random), 0.1 * u(random)));
+                rho.push_back(0.6 * kGrain * (1.0 + jitter * u(random)));
+                m.push_back(0.6 * kGrain * kDx * kDx);
+                phi.push_back(rho.back() / kGrain);
+                rhoRate.push_back(50.0 * u(random));
+            }
+    }
+    MixtureSums<2> sums(const Vec<2>& at, const Vec<2>& velocity, const KernelTable& t) const {
+        using Terms = TermList<term::VolumeFractionRate, term::SolidVolumeSummation,
+                               term::SoilVolumeSummation, term::SoilVolumeRate>;
+        const MixtureConstants<2, false> k{&t, PeriodicImage<2, false>(Grid<2>{})};
+        const MixtureSoilSource<2> n{x.data(),   v.data(),   m.data(),
+                                     rho.data(), phi.data(), rhoRate.data()};
+        const MixtureWater<2> a{at, velocity, 0.0, 0.0, 0.0, Vec<2>::Zero()};
+        std::vector<std::uint32_t> js(x.size());
+        for (std::uint32_t j = 0; j < js.size(); ++j) js[j] = j;
+        MixtureSums<2> out;
+        mixtureNeighbours<2, false, Terms>(a, n, js.data(), js.size(), k, out);
+        return out;
+    }
+    /// The lattice after time dt at its velocities and density rates (the mass held).
+    MixtureLattice advanced(double dt) const {
+        MixtureLattice out = *this;
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            out.x[j] = x[j] + dt * v[j];
+            out.rho[j] = rho[j] + dt * rhoRate[j];
+            out.phi[j] = out.rho[j] / kGrain;
+        }
+        return out;
+    }
+};
+
+KernelTable defaultKernel() {
+    auto d = Dictionary::fromString("type: WendlandC2", "test");
+    const auto kernel = Registry<Kernel>::instance().create(d);
+    return KernelTable(*kernel, 1.5 * kDx, 2);
+}
+
+} // namespace
+
+TEST(Terms, NormalisedVolumeFractionHasNoLatticeErrorInsideAndNoneBeyondTheSoil) {
+    // The default kernel's lattice sum varies by 5.8e-3 with the offset of the point: the paper's
+    // Eq. 23 carries it into phi_l (0.6 of it), the normalised Eq. 23 does not.
+    const KernelTable t = defaultKernel();
+    const MixtureLattice soil(0.0);
+    const VolumeFractionNormalisation norm{VolumeFractionNormalisation::latticeMinimum(t, kDx, 2)};
+    EXPECT_GT(norm.reference, 0.99);
+    EXPECT_LT(norm.reference, 1.0);
+    double rawMin = 1.0, rawMax = 0.0;
+    for (double dx : {0.0, 0.05, 0.1, 0.25, 0.5})
+        for (double dy : {0.0, 0.1, 0.5}) {
+            const auto s = soil.sums(Vec<2>((10 + dx) * kDx, (10 + dy) * kDx), Vec<2>::Zero(), t);
+            EXPECT_GE(s.soilVolume, norm.reference * (1 - 1e-12)) << dx << " " << dy;
+            EXPECT_NEAR(1.0 - norm.solidFraction(s), 0.4, 1e-6) << dx << " " << dy;
+            rawMin = std::min(rawMin, 1.0 - s.solidVolume);
+            rawMax = std::max(rawMax, 1.0 - s.solidVolume);
+        }
+    std::printf("S_ref %.6f; phi_l of the paper's sum from %.6f to %.6f\n", norm.reference, rawMin,
+                rawMax);
+    EXPECT_GT(rawMax - rawMin, 3e-3); // the paper's sum: 0.6 x 5.8e-3
+    // The mixture's edge (the soil's top row at y = 20 dx, its surface at 20.5 dx): a water
+    // particle on the surface has about half the soil, as the paper's sum gives it; one a kernel
+    // support above the surface has none.
+    const auto edge = soil.sums(Vec<2>(10.3 * kDx, 20.5 * kDx), Vec<2>::Zero(), t);
+    EXPECT_LT(edge.soilVolume, norm.reference);
+    std::printf("the edge: phi_s %.4f (the paper's sum %.4f)\n", norm.solidFraction(edge),
+                edge.solidVolume);
+    EXPECT_NEAR(norm.solidFraction(edge), edge.solidVolume, 1e-2 * edge.solidVolume);
+    EXPECT_GT(norm.solidFraction(edge), 0.2);
+    EXPECT_LT(norm.solidFraction(edge), 0.4);
+    const auto beyond = soil.sums(Vec<2>(10.3 * kDx, 23.1 * kDx), Vec<2>::Zero(), t);
+    EXPECT_EQ(1.0 - norm.solidFraction(beyond), 1.0);
+}
+
+TEST(Terms, NormalisedVolumeFractionRateIsTheTimeDerivativeOfEq23) {
+    // Eq. 24 normalised against the central difference of the normalised Eq. 23 as the water
+    // particle and the soil move and the soil's density changes, inside the soil and at its edge.
+    const KernelTable t = defaultKernel();
+    const MixtureLattice soil(0.02);
+    const VolumeFractionNormalisation norm{VolumeFractionNormalisation::latticeMinimum(t, kDx, 2)};
+    const Vec<2> v(0.2, -0.3);
+    const double dt = 1e-5;
+    for (const Vec<2>& x : {Vec<2>(10.37 * kDx, 9.81 * kDx), Vec<2>(10.37 * kDx, 20.2 * kDx)}) {
+        const auto s = soil.sums(x, v, t);
+        const double rate = norm.liquidFractionRate(s);
+        const double later = 1.0 - norm.solidFraction(soil.advanced(dt).sums(x + dt * v, v, t));
+        const double earlier = 1.0 - norm.solidFraction(soil.advanced(-dt).sums(x - dt * v, v, t));
+        const double difference = (later - earlier) / (2 * dt);
+        std::printf("d phi_l / dt at (%.2f, %.2f) dx: %.8g, central difference %.8g\n", x[0] / kDx,
+                    x[1] / kDx, rate, difference);
+        EXPECT_GT(std::abs(rate), 1e-3) << x.transpose();
+        EXPECT_NEAR(rate, difference, 1e-3 * std::abs(difference)) << x.transpose();
+    }
 }
 
 TEST(Terms, AListDeclaresWhatItReadsAndNamesItsTerms) {

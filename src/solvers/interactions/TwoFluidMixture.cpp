@@ -7,6 +7,8 @@
 #include "terms/mixture/DarcyDrag.h"
 #include "terms/mixture/PorePressureForce.h"
 #include "terms/mixture/PressureExchange.h"
+#include "terms/mixture/SoilVolumeRate.h"
+#include "terms/mixture/SoilVolumeSummation.h"
 #include "terms/mixture/VolumeFractionRate.h"
 
 #include <algorithm>
@@ -28,11 +30,17 @@ bool declares(const std::vector<FieldSpec>& fields, const std::string& name) {
 }
 
 /// The mixture's terms, assembled from the case's pore-pressure form: the exchange of the
-/// water's own pressure force (EX), or the p' form of the buoyancy (relative or absolute).
-template <bool EX> struct MixtureSelection {
+/// water's own pressure force (EX), or the p' form of the buoyancy (relative or absolute); and
+/// from its Eq. 23: normalised by the soil's kernel sum (NORM), or the paper's sum.
+template <bool EX, bool NORM> struct MixtureSelection {
+    /// Eq. 23's pass at the water.
+    using VolumeFraction =
+        TermList<term::SolidVolumeSummation, Optional<NORM, term::SoilVolumeSummation>>;
     /// The water against the soil and the walls standing for it.
     using WaterFromSoil =
-        TermList<term::VolumeFractionRate, term::DarcyDrag, Optional<EX, term::PressureExchange>>;
+        TermList<term::VolumeFractionRate, Optional<NORM, term::SolidVolumeSummation>,
+                 Optional<NORM, term::SoilVolumeSummation>, Optional<NORM, term::SoilVolumeRate>,
+                 term::DarcyDrag, Optional<EX, term::PressureExchange>>;
     /// The soil against the water, and against the walls standing for it (a wall carries no
     /// pressure force of its own to share).
     using SoilFromWater =
@@ -60,6 +68,10 @@ void TwoFluidMixture<D>::configure(const Dictionary& schemes, const SceneFacts<D
                                    Material<D>& solid, const std::string& solidName) {
     scene_ = scene;
     reinitialiseEvery_ = schemes.get<int>("volumeFractionReinitialisation", allowed::atLeast(0));
+    normalised_ = schemes.get<std::string>("volumeFraction",
+                                           allowed::oneOf({"normalised", "sum"})) == "normalised";
+    normalisation_.reference =
+        VolumeFractionNormalisation::latticeMinimum(*scene.kernel, scene.dx, D);
     dragNumber_ = schemes.get<double>("dragNumber", allowed::range(0.0, 10.0, true, true));
     if (!declares(fluid.fields(), "pressure"))
         properties_.fail("phases", fmt::format("phase '{}' is the mixture's water but its "
@@ -127,16 +139,21 @@ auto TwoFluidMixture<D>::waterSources(const CoupledState<D>& s) const -> std::ve
 
 template <int D>
 auto TwoFluidMixture<D>::soilSources(const CoupledState<D>& s) const -> std::vector<SoilSource> {
-    auto source = [&](const ParticleSet<D>& set, const double* phi, std::size_t listSet) {
+    auto source = [&](const ParticleSet<D>& set, const double* phi, const double* rhoRate,
+                      std::size_t listSet) {
         return SoilSource{{set.position().data(), set.vector("velocity").data(),
-                           set.scalar("mass").data(), set.scalar("density").data(), phi},
+                           set.scalar("mass").data(), set.scalar("density").data(), phi, rhoRate},
                           &s.lists(s.fluidSet, listSet)};
     };
-    std::vector<SoilSource> out{source(s.solid, soilFraction_.data(), s.solidSet)};
+    std::vector<SoilSource> out{source(s.solid, soilFraction_.data(),
+                                       s.solid.scalar(rateName("density")).data(), s.solidSet)};
+    std::size_t largest = 0;
+    for (const auto& w : s.walls) largest = std::max(largest, w.size());
+    wallDensityRate_.assign(largest, 0.0);
     for (std::size_t w = 0; w < s.walls.size(); ++w)
         if (mixtureWall(s, w))
-            out.push_back(
-                source(s.walls[w], s.walls[w].scalar(kSolidFraction).data(), s.firstWall + w));
+            out.push_back(source(s.walls[w], s.walls[w].scalar(kSolidFraction).data(),
+                                 wallDensityRate_.data(), s.firstWall + w));
     return out;
 }
 
@@ -180,9 +197,9 @@ void TwoFluidMixture<D>::wallSolidFraction(CoupledState<D>& s, std::size_t w) co
 }
 
 /// Eq. 23: phi_l = 1 - sum_j V_j phi_j W_aj over the soil and the walls, V_j phi_j the solid
-/// volume of j.
+/// volume of j; normalised (NORM), the sum over max(sum_j V_j W_aj, S_ref).
 template <int D>
-template <bool PER>
+template <bool PER, bool NORM>
 void TwoFluidMixture<D>::liquidFraction(const CoupledState<D>& s, double* out) const {
     const auto& x = s.fluid.position();
     const auto sources = soilSources(s);
@@ -193,15 +210,18 @@ void TwoFluidMixture<D>::liquidFraction(const CoupledState<D>& s, double* out) c
         const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}};
         MixtureSums<D> sums;
         for (const auto& src : sources)
-            mixtureNeighbours<D, PER, TermList<term::SolidVolumeSummation>>(
+            mixtureNeighbours<D, PER, typename MixtureSelection<false, NORM>::VolumeFraction>(
                 water, src.fields, src.list->begin(a), src.list->size(a), c, sums);
-        out[a] = 1.0 - sums.interpolated;
+        out[a] = 1.0 - (NORM ? normalisation_.solidFraction(sums) : sums.solidVolume);
     }
 }
 
 template <int D> void TwoFluidMixture<D>::updateLiquidFraction(CoupledState<D>& s) const {
     periodicOrNot([&](auto per) {
-        liquidFraction<decltype(per)::value>(s, s.fluid.scalar(kLiquidFraction).data());
+        withBool(normalised_, [&](auto norm) {
+            liquidFraction<decltype(per)::value, decltype(norm)::value>(
+                s, s.fluid.scalar(kLiquidFraction).data());
+        });
     });
 }
 
@@ -309,21 +329,21 @@ template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {
     periodicOrNot([&](auto per) {
         constexpr bool PER = decltype(per)::value;
         porePressure<PER>(s);
-        if (exchange) {
-            fluidRates<PER, true>(s);
-            solidRates<PER, true>(s);
-        } else {
-            fluidRates<PER, false>(s);
-            solidRates<PER, false>(s);
-        }
+        withBool(exchange, [&](auto ex) {
+            constexpr bool EX = decltype(ex)::value;
+            withBool(normalised_,
+                     [&](auto norm) { fluidRates<PER, EX, decltype(norm)::value>(s); });
+            solidRates<PER, EX>(s);
+        });
     });
 }
 
-/// At each water particle: d phi_l / dt (Eq. 24) and the reaction of the drag of every soil
-/// (and wall) neighbour. The water's share of the pressure gradient, -phi_l grad p, is its
-/// material's pressure term (Eq. 18, the EOS of rho~ and the factor phi_l).
+/// At each water particle: d phi_l / dt (Eq. 24, the time derivative of Eq. 23 as the case
+/// selects it) and the reaction of the drag of every soil (and wall) neighbour. The water's
+/// share of the pressure gradient, -phi_l grad p, is its material's pressure term (Eq. 18, the
+/// EOS of rho~ and the factor phi_l).
 template <int D>
-template <bool PER, bool EX>
+template <bool PER, bool EX, bool NORM>
 void TwoFluidMixture<D>::fluidRates(CoupledState<D>& s) {
     const auto& x = s.fluid.position();
     const auto& v = s.fluid.vector("velocity");
@@ -344,7 +364,7 @@ void TwoFluidMixture<D>::fluidRates(CoupledState<D>& s) {
             x[a], v[a], m[a] / rho[a], p[a], dragCoefficient_[a], EX ? gradP[a] : Vec<D>::Zero()};
         MixtureSums<D> sums;
         for (const auto& src : sources)
-            mixtureNeighbours<D, PER, typename MixtureSelection<EX>::WaterFromSoil>(
+            mixtureNeighbours<D, PER, typename MixtureSelection<EX, NORM>::WaterFromSoil>(
                 water, src.fields, src.list->begin(a), src.list->size(a), c, sums);
         // Exchange: the material applied -phi_l V_a grad p_a (Eq. 18); the pairs carry the
         // soil's share, so the water keeps -V_a grad p_a plus their reaction.
@@ -352,7 +372,7 @@ void TwoFluidMixture<D>::fluidRates(CoupledState<D>& s) {
             for (int d = 0; d < D; ++d)
                 sums.force[d] -= (1.0 - phiL[a]) * water.volume * gradP[a][d];
         for (int d = 0; d < D; ++d) acc[a][d] += sums.force[d] / m[a];
-        phiRate[a] = sums.liquidFractionRate;
+        phiRate[a] = NORM ? normalisation_.liquidFractionRate(sums) : sums.liquidFractionRate;
         fluidRelaxation_[a] = water.cd * sums.relaxation / rho[a];
     }
 }
@@ -371,7 +391,7 @@ void TwoFluidMixture<D>::solidRates(CoupledState<D>& s) {
     const auto sources = waterSources(s);
     const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
     const bool relative = poreForce_ == PoreForce::relative;
-    using Select = MixtureSelection<EX>;
+    using Select = MixtureSelection<EX, false>;
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     solidRelaxation_.resize(x.size());
 #pragma omp parallel for schedule(static)
@@ -417,9 +437,12 @@ std::vector<std::string> TwoFluidMixture<D>::describe(const std::string& name) c
     std::vector<std::string> out;
     out.push_back(fmt::format("  {}: two-fluid mixture, drag {}", name, drag_->describe()));
     out.push_back(fmt::format(
-        "  {} terms: volume fraction phi_l (Eq. 23, Eq. 24{}), buoyancy {} (Eqs. 19-22), drag "
+        "  {} terms: volume fraction phi_l (Eq. 23{}, Eq. 24{}), buoyancy {} (Eqs. 19-22), drag "
         "(Eq. 4), drag time-step limit dragNumber {} / relaxation rate",
         name,
+        normalised_ ? fmt::format(" over the soil's kernel sum, at least S_ref = {:.6f}",
+                                  normalisation_.reference)
+                    : ", the paper's sum",
         reinitialiseEvery_ > 0 ? fmt::format(", reinitialised every {} steps", reinitialiseEvery_)
                                : ", never reinitialised",
         poreForce_ == PoreForce::relative   ? "relative to p' (Eq. 21)"
@@ -433,10 +456,11 @@ std::vector<std::string> TwoFluidMixture<D>::describe(const std::string& name) c
         out.push_back(fmt::format("  {} pair loop (soil <- water): {}", name,
                                   fmt::join(Select::SoilFromWater::names(), ", ")));
     };
-    if (poreForce_ == PoreForce::exchange)
-        loops(MixtureSelection<true>{});
-    else
-        loops(MixtureSelection<false>{});
+    withBool(poreForce_ == PoreForce::exchange, [&](auto ex) {
+        withBool(normalised_, [&](auto norm) {
+            loops(MixtureSelection<decltype(ex)::value, decltype(norm)::value>{});
+        });
+    });
     return out;
 }
 

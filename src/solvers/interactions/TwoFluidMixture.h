@@ -2,8 +2,10 @@
 // The two-fluid water-soil mixture of the seed paper (Eqs. 1-8, 18-24): water particles and soil
 // particles interpenetrate; the water's density is its partial density phi_l rho~_l, its
 // pressure the EOS of the intrinsic density rho~_l = rho / phi_l, and phi_l at a water particle
-// is 1 minus the solid volume there (Eq. 23), evolved by Eq. 24 and reinitialised by Eq. 23
-// every N steps. The water's share of the pressure gradient, -phi_l grad p (Eq. 18), is its
+// is 1 minus the solid volume there (Eq. 23; by default over the soil's own kernel sum inside
+// the mixture, which removes the kernel's lattice error: VolumeFractionNormalisation.h), evolved
+// by Eq. 24, its exact time derivative, and reinitialised by Eq. 23 every N steps.
+// The water's share of the pressure gradient, -phi_l grad p (Eq. 18), is its
 // material's pressure term; the soil's, -phi_s grad p, is the buoyancy of Eqs. 19-22,
 // -phi_i V_i V_a (p_a - p'_i) grad_i W_ia per water neighbour, with p'_i the pore pressure
 // interpolated at the soil particle (Eq. 20; the `absolute` form takes p'_i = 0). Neither is
@@ -26,6 +28,7 @@
 #include "models/drag/DragLaw.h"
 #include "solvers/Interaction.h"
 #include "terms/mixture/MixturePair.h"
+#include "terms/mixture/VolumeFractionNormalisation.h"
 
 #include <memory>
 
@@ -65,12 +68,12 @@ private:
     std::vector<WaterSource> waterSources(const CoupledState<D>& s) const;
     std::vector<SoilSource> soilSources(const CoupledState<D>& s) const;
     template <bool PER> void wallSolidFraction(CoupledState<D>& s, std::size_t w) const;
-    template <bool PER> void liquidFraction(const CoupledState<D>& s, double* out) const;
+    template <bool PER, bool NORM> void liquidFraction(const CoupledState<D>& s, double* out) const;
     void updateLiquidFraction(CoupledState<D>& s) const;
     void updateSoilFraction(const ParticleSet<D>& solid) const;
     template <bool PER> void porePressure(CoupledState<D>& s) const;
     void dragCoefficients(const ParticleSet<D>& set, std::vector<double>& out) const;
-    template <bool PER, bool EX> void fluidRates(CoupledState<D>& s);
+    template <bool PER, bool EX, bool NORM> void fluidRates(CoupledState<D>& s);
     template <bool PER, bool EX> void solidRates(CoupledState<D>& s);
     template <class F> void periodicOrNot(F&& f) const;
     static bool mixtureWall(const CoupledState<D>& s, std::size_t w);
@@ -81,6 +84,9 @@ private:
     /// one, or the exchange of the water's own pressure force (conserves momentum).
     enum class PoreForce { relative, absolute, exchange };
     PoreForce poreForce_ = PoreForce::relative;
+    /// Eq. 23 over the soil's kernel sum inside the mixture (`normalised`), or the paper's sum.
+    bool normalised_ = true;
+    VolumeFractionNormalisation normalisation_{1.0};
     int reinitialiseEvery_ = 0;
     double dragNumber_ = 1.0, estimatedTimeStep_ = 0.0;
     SceneFacts<D> scene_{};
@@ -89,8 +95,9 @@ private:
     std::vector<double> dragCoefficient_, fluidRelaxation_, solidRelaxation_;
     std::vector<std::vector<double>> wallDrag_;
     mutable std::vector<double> intrinsicDensity_;
-    mutable std::vector<double> soilFraction_; ///< phi_s = rho / rho~_s at the soil particles
-    double grainDensity_ = 0.0;                ///< rho~_s = rho0 / phi0 of the soil
+    mutable std::vector<double> soilFraction_;    ///< phi_s = rho / rho~_s at the soil particles
+    mutable std::vector<double> wallDensityRate_; ///< 0: the walls' volume held in Eq. 24
+    double grainDensity_ = 0.0;                   ///< rho~_s = rho0 / phi0 of the soil
 };
 
 } // namespace tfsph

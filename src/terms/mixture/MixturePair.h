@@ -27,6 +27,7 @@ template <int D> struct MixtureWaterSource {
 template <int D> struct MixtureSoilSource {
     const Vec<D>*x, *v;
     const double *m, *rho, *phi; ///< phi: the solid fraction phi_s
+    const double* rhoRate;       ///< d rho / dt (0 at the walls: their volume held fixed)
 };
 
 /// Water particle a, as the mixture's terms read it.
@@ -83,8 +84,11 @@ template <int D, bool PER> struct MixtureGeometry {
 template <int D> struct MixtureSums {
     std::array<double, D> force{}; ///< [N]
     double liquidFractionRate = 0.0;
-    double relaxation = 0.0;   ///< the drag's relaxation sum (time step)
-    double interpolated = 0.0; ///< an interpolation pass: p' (Eq. 20) or the solid volume (Eq. 23)
+    double relaxation = 0.0;     ///< the drag's relaxation sum (time step)
+    double interpolated = 0.0;   ///< an interpolation pass: p' (Eq. 20)
+    double solidVolume = 0.0;    ///< Eq. 23: sum_j V_j phi_j W_aj
+    double soilVolume = 0.0;     ///< sum_j V_j W_aj, Eq. 23's normalisation
+    double soilVolumeRate = 0.0; ///< its time derivative (Eq. 24 normalised)
 };
 
 /// The fused loop of Terms over the `m` neighbours js (of `n`) of particle i.
