@@ -44,6 +44,7 @@ inline constexpr unsigned liquidFraction = 1u << 14;
 inline constexpr unsigned porePressure = 1u << 15;
 inline constexpr unsigned dragCoefficient = 1u << 16;
 inline constexpr unsigned densityRate = 1u << 17; ///< d rho / dt (the soil's, Eq. 24 normalised)
+inline constexpr unsigned normaliser = 1u << 18;  ///< the water's 1 / Eq. 23's normalisation
 } // namespace column
 
 /// The per-particle sums a term adds to.

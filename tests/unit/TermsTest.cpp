@@ -256,9 +256,10 @@ TEST(Terms, MixturePairForcesAreEachOthersReactionBitForBit) {
     const Vec<2> gradP(123.4, -9876.5);
     const double mw = 0.4 * 1000 * kDx * kDx, rw = 400.0, ms = 0.6 * 2650 * kDx * kDx, rs = 1590.0,
                  cd = 1.7e6, phiS = 0.6, pw = 1500.0;
-    const MixtureWaterSource<2> water{&xw, &vw, &mw, &rw, &pw, &cd, &gradP};
+    const double normaliser = 1.0 / 1.0031;
+    const MixtureWaterSource<2> water{&xw, &vw, &mw, &rw, &pw, &cd, &gradP, &normaliser};
     const MixtureSoilSource<2> soil{&xs, &vs, &ms, &rs, &phiS, nullptr};
-    const MixtureWater<2> a{xw, vw, mw / rw, pw, cd, gradP};
+    const MixtureWater<2> a{xw, vw, mw / rw, pw, cd, gradP, normaliser};
     const MixtureSoil<2> i{xs, vs, ms / rs, 0.0, phiS};
     const std::uint32_t j0 = 0;
     using Both = TermList<term::DarcyDrag, term::PressureExchange>;
@@ -296,7 +297,7 @@ struct MixtureLattice {
         const MixtureConstants<2, false> k{&t, PeriodicImage<2, false>(Grid<2>{})};
         const MixtureSoilSource<2> n{x.data(),   v.data(),   m.data(),
                                      rho.data(), phi.data(), rhoRate.data()};
-        const MixtureWater<2> a{at, velocity, 0.0, 0.0, 0.0, Vec<2>::Zero()};
+        const MixtureWater<2> a{at, velocity, 0.0, 0.0, 0.0, Vec<2>::Zero(), 1.0};
         std::vector<std::uint32_t> js(x.size());
         for (std::uint32_t j = 0; j < js.size(); ++j) js[j] = j;
         MixtureSums<2> out;

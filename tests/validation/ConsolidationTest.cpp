@@ -28,10 +28,11 @@
 //   floor's wall particles, sigma'_yy = -(1 - B) dsigma, sigma'_xx = sigma'_zz = nu / (1 - nu)
 //   sigma'_yy in the soil); undamped: the sudden load itself excites an undrained wave as large
 //   as u (period 4 H / c_u = 0.035 s) that nothing in the model damps, and damping the soil
-//   instead drains the column while it loads. Cubic spline, h = 2 dx, dx = 5 mm: its kernel
-//   sum on a lattice is flat, so Eq. 23 gives phi_l without the lattice error that the water
-//   particles' flow through the soil's lattice turns into pressure with the default kernel
-//   (DISABLED_ test below). Metric: at t = 0.06, 0.1, 0.2, 0.3, 0.4, 0.55 s (T = 0.08-0.71)
+//   instead drains the column while it loads. Cubic spline, h = 2 dx, dx = 5 mm, and the
+//   default kernel (Wendland C2, h = 1.5 dx) at the same resolution, whose lattice error the
+//   normalised Eq. 23 removes (the paper's sum turns the water particles' flow through the
+//   soil's lattice into pressure: -10 %).
+//   Metric: at t = 0.06, 0.1, 0.2, 0.3, 0.4, 0.55 s (T = 0.08-0.71)
 //   the mid-depth excess pore pressure and the consolidation settlement (the mean displacement
 //   of the top row of soil particles from the start, s(t) - s(0+)), each averaged over 0.04 s
 //   about the time (the residual undrained wave), against the series averaged over the same
@@ -418,13 +419,13 @@ TEST(Consolidation, SelfWeightColumnAgainstTheSeriesSolution) {
     checkConsolidation("consolidation", {0.005, 2e-3, 0, "CubicSpline", 2.0});
 }
 
-// The default kernel (Wendland C2, h = 1.5 dx) at the same resolution misses the tolerance: the
-// water flows up through the soil's lattice (0.4-0.6 mm here), and Eq. 23's kernel sum of the
-// soil at a water particle falls off its lattice value by 7.5e-4 per (0.1 dx)^2 of offset, a
-// spurious rise of phi_l that the EOS of rho / phi_l turns into a pressure drop. It grows as
-// 1 / dx^2: u(H/2) is up to +2 % off at dx = 10 mm, -3 % at 7.5 mm, -10 % at 5 mm
-// (docs/validation.md). Kept so that the gap stays visible (--gtest_also_run_disabled_tests).
-TEST(Consolidation, DISABLED_SelfWeightColumnWithTheDefaultKernel) {
+// The default kernel (Wendland C2, h = 1.5 dx) at the same resolution: the water flows up
+// through the soil's lattice (0.4-0.6 mm here), and the paper's Eq. 23 sum of the soil at a
+// water particle falls off its lattice value by 7.5e-4 per (0.1 dx)^2 of offset, a spurious rise
+// of phi_l that the EOS of rho / phi_l turns into a pressure drop growing as 1 / dx^2 (-10 % of
+// u0 at 5 mm with `volumeFraction: sum`, docs/validation.md). Eq. 23 normalised by the soil's
+// kernel sum (the default) has no lattice error.
+TEST(Consolidation, SelfWeightColumnWithTheDefaultKernel) {
     checkConsolidation("consolidationDefaultKernel", {0.005, 2e-3, 0, "WendlandC2", 1.5});
 }
 

@@ -122,12 +122,12 @@ template <int D> template <class F> void TwoFluidMixture<D>::periodicOrNot(F&& f
 template <int D>
 auto TwoFluidMixture<D>::waterSources(const CoupledState<D>& s) const -> std::vector<WaterSource> {
     auto source = [&](const ParticleSet<D>& set, const double* cd, std::size_t listSet) {
-        const Vec<D>* gradP = poreForce_ == PoreForce::exchange && &set == &s.fluid
-                                  ? set.vector(kPressureGradient).data()
-                                  : nullptr;
+        const bool exchange = poreForce_ == PoreForce::exchange && &set == &s.fluid;
+        const Vec<D>* gradP = exchange ? set.vector(kPressureGradient).data() : nullptr;
         return WaterSource{{set.position().data(), set.vector("velocity").data(),
                             set.scalar("mass").data(), set.scalar("density").data(),
-                            set.scalar("pressure").data(), cd, gradP},
+                            set.scalar("pressure").data(), cd, gradP,
+                            exchange ? exchangeNormaliser_.data() : nullptr},
                            &s.lists(s.solidSet, listSet)};
     };
     std::vector<WaterSource> out{source(s.fluid, dragCoefficient_.data(), s.fluidSet)};
@@ -207,7 +207,7 @@ void TwoFluidMixture<D>::liquidFraction(const CoupledState<D>& s, double* out) c
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t a = 0; a < n; ++a) {
-        const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}};
+        const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}, 1.0};
         MixtureSums<D> sums;
         for (const auto& src : sources)
             mixtureNeighbours<D, PER, typename MixtureSelection<false, NORM>::VolumeFraction>(
@@ -319,6 +319,28 @@ void TwoFluidMixture<D>::porePressure(CoupledState<D>& s) const {
     }
 }
 
+/// The exchange form's 1 / N_a at each water particle, N_a = max(sum_j V_j W_aj, S_ref) over the
+/// soil and the walls (normalised Eq. 23), or 1 (the paper's sum).
+template <int D>
+template <bool PER>
+void TwoFluidMixture<D>::exchangeNormaliser(const CoupledState<D>& s) {
+    const auto& x = s.fluid.position();
+    exchangeNormaliser_.assign(x.size(), 1.0);
+    if (!normalised_) return;
+    const auto sources = soilSources(s);
+    const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t a = 0; a < n; ++a) {
+        const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}, 1.0};
+        MixtureSums<D> sums;
+        for (const auto& src : sources)
+            mixtureNeighbours<D, PER, TermList<term::SoilVolumeSummation>>(
+                water, src.fields, src.list->begin(a), src.list->size(a), c, sums);
+        exchangeNormaliser_[a] = 1.0 / std::max(sums.soilVolume, normalisation_.reference);
+    }
+}
+
 template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {
     ScopedPhase t(s.times, Phase::mixtureLoop);
     updateSoilFraction(s.solid);
@@ -328,6 +350,7 @@ template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {
     const bool exchange = poreForce_ == PoreForce::exchange;
     periodicOrNot([&](auto per) {
         constexpr bool PER = decltype(per)::value;
+        if (exchange) exchangeNormaliser<PER>(s);
         porePressure<PER>(s);
         withBool(exchange, [&](auto ex) {
             constexpr bool EX = decltype(ex)::value;
@@ -360,8 +383,13 @@ void TwoFluidMixture<D>::fluidRates(CoupledState<D>& s) {
     fluidRelaxation_.resize(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t a = 0; a < n; ++a) {
-        const MixtureWater<D> water{
-            x[a], v[a], m[a] / rho[a], p[a], dragCoefficient_[a], EX ? gradP[a] : Vec<D>::Zero()};
+        const MixtureWater<D> water{x[a],
+                                    v[a],
+                                    m[a] / rho[a],
+                                    p[a],
+                                    dragCoefficient_[a],
+                                    EX ? gradP[a] : Vec<D>::Zero(),
+                                    EX ? exchangeNormaliser_[a] : 1.0};
         MixtureSums<D> sums;
         for (const auto& src : sources)
             mixtureNeighbours<D, PER, typename MixtureSelection<EX, NORM>::WaterFromSoil>(

@@ -72,6 +72,7 @@ private:
     void updateLiquidFraction(CoupledState<D>& s) const;
     void updateSoilFraction(const ParticleSet<D>& solid) const;
     template <bool PER> void porePressure(CoupledState<D>& s) const;
+    template <bool PER> void exchangeNormaliser(const CoupledState<D>& s);
     void dragCoefficients(const ParticleSet<D>& set, std::vector<double>& out) const;
     template <bool PER, bool EX, bool NORM> void fluidRates(CoupledState<D>& s);
     template <bool PER, bool EX> void solidRates(CoupledState<D>& s);
@@ -93,6 +94,7 @@ private:
     // Per-particle terms of the current rate evaluation: C_d at the water and the wall
     // particles, the drag relaxation rates of both phases (for the time step).
     std::vector<double> dragCoefficient_, fluidRelaxation_, solidRelaxation_;
+    std::vector<double> exchangeNormaliser_; ///< exchange form: 1 / N_a at the water (Eq. 23)
     std::vector<std::vector<double>> wallDrag_;
     mutable std::vector<double> intrinsicDensity_;
     mutable std::vector<double> soilFraction_;    ///< phi_s = rho / rho~_s at the soil particles

@@ -20,7 +20,8 @@ namespace tfsph {
 template <int D> struct MixtureWaterSource {
     const Vec<D>*x, *v;
     const double *m, *rho, *p, *cd;
-    const Vec<D>* gradP; ///< the water's pressure gradient (exchange form; water phase only)
+    const Vec<D>* gradP;      ///< the water's pressure gradient (exchange form; water phase only)
+    const double* normaliser; ///< 1 / Eq. 23's normalisation (exchange form; water phase only)
 };
 
 /// A set whose particles the water sees as soil: the soil phase, or a wall set.
@@ -35,6 +36,7 @@ template <int D> struct MixtureWater {
     Vec<D> x, v;
     double volume, pressure, cd; ///< V = m / rho, p, C_d of its drag law
     Vec<D> gradP;                ///< exchange form: its pressure gradient
+    double normaliser;           ///< exchange form: 1 / Eq. 23's normalisation (1: the sum)
 };
 
 /// Soil particle i, as the mixture's terms read it.
