@@ -20,7 +20,9 @@
 
 #include "TestSupport.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -78,26 +80,40 @@ double edgeWidth(const Scene<2>& s) {
 }
 
 /// The mean |phi_l - phi_l of Eq. 23| over the water: how far the phi_l the water carries has
-/// drifted from the soil's solid volume around it (Eq. 23 summed here directly, WendlandC2).
+/// drifted from the soil's solid volume around it (Eq. 23 normalised, the default, summed here
+/// directly, WendlandC2: the solid volume over max(the soil's volume sum, S_ref), S_ref the
+/// smallest kernel sum of the square lattice over offsets in steps of dx/16).
 double liquidFractionDrift(Scene<2>& s) {
-    const double h = s.h(), sigma = 7.0 / (4.0 * M_PI * h * h);
+    const double h = s.h(), dx = s.dx(), sigma = 7.0 / (4.0 * M_PI * h * h);
     auto kernel = [&](const Vec<2>& r) {
         const double q = r.norm() / h;
         const double a = 1.0 - 0.5 * q;
         return q < 2.0 ? sigma * a * a * a * a * (2.0 * q + 1.0) : 0.0;
     };
+    double reference = std::numeric_limits<double>::infinity();
+    for (int ox = 0; ox <= 8; ++ox)
+        for (int oy = 0; oy <= 8; ++oy) {
+            double sum = 0;
+            for (int i = -5; i <= 5; ++i)
+                for (int j = -5; j <= 5; ++j)
+                    sum += dx * dx * kernel(Vec<2>((i - ox / 16.0) * dx, (j - oy / 16.0) * dx));
+            reference = std::min(reference, sum);
+        }
     std::vector<const ParticleSet<2>*> solids{&s.phase(1)};
     for (const auto& w : s.walls()) solids.push_back(&w);
     const auto& water = s.phase(0);
     double sum = 0;
     for (std::size_t a = 0; a < water.size(); ++a) {
-        double solidVolume = 0;
+        double solidVolume = 0, soilVolume = 0;
         for (const auto* set : solids)
-            for (std::size_t j = 0; j < set->size(); ++j)
-                solidVolume += set->scalar("mass")[j] / set->scalar("density")[j] *
-                               set->scalar("solidFraction")[j] *
-                               kernel(water.position()[a] - set->position()[j]);
-        sum += std::abs(water.scalar("liquidFraction")[a] - (1.0 - solidVolume));
+            for (std::size_t j = 0; j < set->size(); ++j) {
+                const double w = set->scalar("mass")[j] / set->scalar("density")[j] *
+                                 kernel(water.position()[a] - set->position()[j]);
+                solidVolume += w * set->scalar("solidFraction")[j];
+                soilVolume += w;
+            }
+        const double phiL = 1.0 - solidVolume / std::max(soilVolume, reference);
+        sum += std::abs(water.scalar("liquidFraction")[a] - phiL);
     }
     return sum / static_cast<double>(water.size());
 }
@@ -127,10 +143,12 @@ Edge collapseEdge(const std::string& name, int reinitialiseEvery) {
 }
 
 // Measured (dx 5 mm): the edge stays 2.1-2.2 dx wide in both runs, and phi_l carried by Eq. 24
-// alone drifts from Eq. 23 by 8.5e-5 on average in 0.15 s: Eq. 24 is Eq. 23's exact rate here
-// (no diffusion acts on phi_l, unlike the delta-SPH on phi of the authors' code, which is what
-// widens the edge of the paper's Fig. 3). The bounds catch a wrong rate (a sign or a missing
-// term drifts by order phi_s0 in this time).
+// alone drifts from the normalised Eq. 23 by 8.5e-5 on average in 0.15 s, 7.4e-5 with the
+// reinitialisation (it regrows within the 40 steps, most near the floor; the paper's sum:
+// 8.5e-5 and 7.2e-7): Eq. 24 is Eq. 23's time derivative (Terms.NormalisedVolumeFraction-
+// RateIsTheTimeDerivativeOfEq23) and no diffusion acts on phi_l, unlike the delta-SPH on phi of
+// the authors' code, which is what widens the edge of the paper's Fig. 3. The bounds catch a wrong
+// rate (a sign or a missing term drifts by order phi_s0 in this time).
 TEST(MixtureStability, ReinitialisationKeepsTheMixturesEdgeSharp) {
     const Edge with = collapseEdge("edgeReinitialised", 40);
     const Edge without = collapseEdge("edgeNotReinitialised", 0);

@@ -147,13 +147,11 @@ auto TwoFluidMixture<D>::soilSources(const CoupledState<D>& s) const -> std::vec
     };
     std::vector<SoilSource> out{source(s.solid, soilFraction_.data(),
                                        s.solid.scalar(rateName("density")).data(), s.solidSet)};
-    std::size_t largest = 0;
-    for (const auto& w : s.walls) largest = std::max(largest, w.size());
-    wallDensityRate_.assign(largest, 0.0);
+    // The walls' density, and with it their volume, follows the water's continuity.
     for (std::size_t w = 0; w < s.walls.size(); ++w)
         if (mixtureWall(s, w))
             out.push_back(source(s.walls[w], s.walls[w].scalar(kSolidFraction).data(),
-                                 wallDensityRate_.data(), s.firstWall + w));
+                                 s.walls[w].scalar(rateName("density")).data(), s.firstWall + w));
     return out;
 }
 

@@ -97,9 +97,8 @@ private:
     std::vector<double> exchangeNormaliser_; ///< exchange form: 1 / N_a at the water (Eq. 23)
     std::vector<std::vector<double>> wallDrag_;
     mutable std::vector<double> intrinsicDensity_;
-    mutable std::vector<double> soilFraction_;    ///< phi_s = rho / rho~_s at the soil particles
-    mutable std::vector<double> wallDensityRate_; ///< 0: the walls' volume held in Eq. 24
-    double grainDensity_ = 0.0;                   ///< rho~_s = rho0 / phi0 of the soil
+    mutable std::vector<double> soilFraction_; ///< phi_s = rho / rho~_s at the soil particles
+    double grainDensity_ = 0.0;                ///< rho~_s = rho0 / phi0 of the soil
 };
 
 } // namespace tfsph

@@ -28,7 +28,7 @@ template <int D> struct MixtureWaterSource {
 template <int D> struct MixtureSoilSource {
     const Vec<D>*x, *v;
     const double *m, *rho, *phi; ///< phi: the solid fraction phi_s
-    const double* rhoRate;       ///< d rho / dt (0 at the walls: their volume held fixed)
+    const double* rhoRate;       ///< d rho / dt (the walls': the water's continuity)
 };
 
 /// Water particle a, as the mixture's terms read it.

@@ -5,8 +5,8 @@ namespace tfsph::term {
 
 /// The time derivative of SoilVolumeSummation at water particle a (Eq. 24 normalised):
 /// sum_j V_j (v_aj . grad_a W_aj - W_aj rho'_j / rho_j), V_j = m_j / rho_j changing by the
-/// soil's continuity (the walls' rho' is 0: their volume is held, as their solid volume in
-/// VolumeFractionRate).
+/// soil's continuity (a wall particle's by the water's; its phi_s,w is held, as its solid
+/// volume in VolumeFractionRate).
 struct SoilVolumeRate {
     static constexpr const char* name = "soil volume rate (Eq. 24 normalised)";
     static constexpr unsigned reads =
