@@ -217,7 +217,7 @@ TEST(Mixture, MomentumOfAClosedMixtureIsConservedByTheExchangeForm) {
 }
 
 // The paper's forms (Eq. 18 for the water, Eqs. 19-22 for the soil) are not each other's
-// reaction: the momentum drifts by their discretisation error (measured 1.6e-3 of sum m |v| in
+// reaction: the momentum drifts by their discretisation error (measured 1.9e-3 of sum m |v| in
 // 300 steps for the relative form); the bound says when that grows.
 TEST(Mixture, MomentumDriftOfThePapersFormIsSmall) {
     EXPECT_LE(momentumDrift("relative"), 1e-2);
