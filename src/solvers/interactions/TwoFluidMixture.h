@@ -4,7 +4,7 @@
 // pressure the EOS of the intrinsic density rho~_l = rho / phi_l, and phi_l at a water particle
 // is 1 minus the solid volume there (Eq. 23; by default over the soil's own kernel sum inside
 // the mixture, which removes the kernel's lattice error: VolumeFractionNormalisation.h), evolved
-// by Eq. 24, its exact time derivative, and reinitialised by Eq. 23 every N steps.
+// by Eq. 24, its time derivative, and reinitialised by Eq. 23 every N steps.
 // The water's share of the pressure gradient, -phi_l grad p (Eq. 18), is its
 // material's pressure term; the soil's, -phi_s grad p, is the buoyancy of Eqs. 19-22,
 // -phi_i V_i V_a (p_a - p'_i) grad_i W_ia per water neighbour, with p'_i the pore pressure
