@@ -10,15 +10,20 @@ system/controlDict endTime/writeInterval, and runs:
             (OMP_WAIT_POLICY=passive), REPEATS interleaved repeats, medians of particle-steps/s
             (steps x particles / solver wall time of the time loop), ns per particle-step,
             speed-up, peak RSS (os.wait4 rusage).
-  accuracy  runs to the deposit (endTime 0.6 s: the toe moves < 1 mm after it) at dx = 0.01,
-            0.005, 0.0025 m, 2 threads passive; the final toe (largest x of the soil + dx/2, from
-            tfsphToCsv) and the runout error |toe - 0.35 m| / 0.35 m, 0.35 m being the centre of
-            the acceptance band [0.30, 0.40] m of tests/data/granularCollapse_Bui2008.md
-            (not a measured value: the experiment's band comes from runout laws with lambda 1.2-1.8).
+  accuracy  runs to t = 1 s (the deposit; writeInterval = endTime, as the validation test) at
+            dx = 0.01, 0.005, 0.0025 m (H0/10, H0/20, H0/40; --accuracy-dx adds 0.00125 = H0/80)
+            for each variant (--variants): base (the tutorial), noWallViscosity (no artificial
+            viscosity between soil and walls: artificialViscosity walls: false), heavySoft (the
+            other published parameter set, 2650 kg/m^3 with E = 0.84 MPa). The deposit as
+            tests/data/granularCollapse_Bui2008.md measures it (tutorials/common/granularDeposit.py):
+            the 10 mm and 5 mm toes against 0.368 and 0.396 m, the farthest particle, the surface
+            RMS against the experiment, the height at the wall, max |v| at the end; against dx and
+            against the solver's wall time. --reuse takes a run whose case directory already holds
+            a finished log.tfsphSolver instead of running it again.
 
-Outputs (default): benchmarks/results/granularCollapse2D_{speed,speed_runs,accuracy,toes}.csv,
+Outputs (default): benchmarks/results/granularCollapse2D_{speed,speed_runs,accuracy}.csv,
 benchmarks/results/granularCollapse2D.md, benchmarks/results/granularCollapse2D_run_info.json,
-docs/figures/granularCollapse2D_{speed,runout_vs_time,toe}.png.
+docs/figures/granularCollapse2D_{speed,convergence,accuracy_vs_time}.png.
 --quick (dx 0.01 and 0.005, 1 repeat, accuracy at 0.01 only) writes to benchmarks/runs/quick/.
 
 Uses the harness functions of benchmarks/damBreak2D.py (child runs, load measurement, CSV, tables).
@@ -42,18 +47,32 @@ import damBreak2D as h  # noqa: E402  (harness: run_child, solver_run, write_csv
 
 ROOT = HERE.parent
 TUTORIAL = ROOT / "tutorials" / "granularCollapse2D"
-TOE_BAND = (0.30, 0.40)          # [m] acceptance band of the final toe
-TOE_REF = sum(TOE_BAND) / 2      # [m] its centre, the reference of the runout error
+TOE10, TOE5 = 0.368, 0.396      # [m] where the experiment's deposit is 10 mm and 5 mm thick
+TOL10, TOL5, TOL_RMS = 0.05, 0.10, 0.005   # acceptance: relative, relative, [m]
 L0, H0 = 0.2, 0.1                # [m] column of the tutorial (checked against its geometry)
+EXPERIMENT = ROOT / "tests" / "data" / "granularCollapse_Bui2008_surface.csv"
+VARIANTS = {  # name: (file, old text, new text) edits of the tutorial's dictionaries
+    "base": [],
+    "noWallViscosity": [("system/sphSchemes", "alpha: 0.1, beta: 0.0}", "alpha: 0.1, beta: 0.0, walls: false}")],
+    "heavySoft": [("constant/phaseProperties", "rho0: 2040 ", "rho0: 2650 "),
+                  ("constant/phaseProperties", "E: 5.84e6 ", "E: 0.84e6 ")],
+}
+sys.path.insert(0, str(ROOT / "tutorials" / "common"))
+import granularDeposit  # noqa: E402
 SPEED_TIME = 0.05                # [s]
 
 
-def make_case(dst, dx, end_time, write_interval):
+def make_case(dst, dx, end_time, write_interval, edits=()):
     if dst.exists():
         shutil.rmtree(dst)
     dst.mkdir(parents=True)
     for sub in ("system", "constant"):
         shutil.copytree(TUTORIAL / sub, dst / sub)
+    for file, old, new in edits:
+        text = (dst / file).read_text()
+        if old not in text:
+            sys.exit(f"{TUTORIAL}/{file}: no '{old}' to change; update VARIANTS of this script")
+        (dst / file).write_text(text.replace(old, new))
     text = (dst / "constant" / "geometry").read_text()
     if f"max: [{L0:g}, {H0:g}]" not in text:
         sys.exit(f"{TUTORIAL}/constant/geometry: the column is no longer {L0:g} x {H0:g} m; update this script")
@@ -87,20 +106,39 @@ def snapshot_build(build, dst):
 
 
 def deposit(bindir, case, dx):
-    """Final toe, height at the wall and max |v| from the last write time (tfsphToCsv)."""
+    """The final deposit (tfsphToCsv of the last write time) as granularDeposit measures it."""
+    import numpy as np
     out = case / "postProcessing" / "soil_last.csv"
     out.parent.mkdir(exist_ok=True)
     r = subprocess.run([str(bindir / "tfsphToCsv"), "-case", str(case), "--block", "soil", "--output", str(out)],
                        env=h.child_env(bindir), capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"tfsphToCsv failed in {case}:\n{r.stdout[-1000:]}{r.stderr[-1000:]}")
-    with open(out) as f:
-        rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
-    toe = max(p["x"] for p in rows) + 0.5 * dx
-    wall = [p["y"] for p in rows if p["x"] < dx]
-    vmax = max((p["velocity_0"] ** 2 + p["velocity_1"] ** 2) ** 0.5 for p in rows)
-    return {"toe": toe, "height_at_wall": max(wall) + 0.5 * dx if wall else 0.0, "vmax_end": vmax,
-            "runout_error": abs(toe - TOE_REF) / TOE_REF, "in_band": int(TOE_BAND[0] <= toe <= TOE_BAND[1])}, rows
+    d = np.genfromtxt(out, delimiter=",", names=True)
+    centres, top = granularDeposit.thickness(d["x"], d["y"], dx)
+    x_exp, h_exp = granularDeposit.read_surface(EXPERIMENT)
+    toe10 = granularDeposit.toe(centres, top, 0.010)
+    toe5 = granularDeposit.toe(centres, top, 0.005)
+    rms = granularDeposit.rms(centres, top, x_exp, h_exp)
+    wall = d["x"] < dx
+    vmax = float(np.sqrt(d["velocity_0"] ** 2 + d["velocity_1"] ** 2).max())
+    return {"toe10": toe10, "toe5": toe5, "farthest": float(d["x"].max()) + 0.5 * dx, "rms_mm": 1e3 * rms,
+            "height_at_wall": float(d["y"][wall].max()) + 0.5 * dx if wall.any() else 0.0, "vmax_end": vmax,
+            "toe10_error": toe10 / TOE10 - 1, "toe5_error": toe5 / TOE5 - 1,
+            "accepted": int(abs(toe10 / TOE10 - 1) <= TOL10 and abs(toe5 / TOE5 - 1) <= TOL5 and rms <= TOL_RMS
+                            and vmax < 1e-3 and dx <= 0.0025 + 1e-12)}
+
+
+def logged_run(case):
+    """The solver run already in `case` (--reuse), read from its log.tfsphSolver."""
+    log = (case / "log.tfsphSolver").read_text()
+    m_tot, m_end = h.RE_TOTAL.search(log), h.RE_END.search(log)
+    if not m_tot or not m_end:
+        return None
+    n, steps, wall = int(m_tot.group(1)), int(m_end.group(2)), float(m_end.group(3))
+    return {"config": "reused", "threads": "", "particles": n, "t_end": float(m_end.group(1)), "steps": steps,
+            "solver_wall_s": wall, "particle_steps_per_s": steps * n / wall, "load1_before": float("nan"),
+            "others_cpus_during": float("nan")}
 
 
 def speed_phase(args, runs_dir):
@@ -148,33 +186,22 @@ def summarize_speed(rows, configs):
 
 
 def accuracy_phase(args, runs_dir):
-    rows, toes = [], []
-    for dx in args.accuracy_dx:
-        case = make_case(runs_dir / f"acc_dx{dx:g}", dx, args.end_time, args.write_interval)
-        res = h.solver_run(args.bindir, case, args.accuracy_config)
-        dep, _ = deposit(args.bindir, case, dx)
-        res.update({"dx": dx, "L0_dx": round(L0 / dx), **dep, "load1_after": os.getloadavg()[0]})
-        rows.append(res)
-        # the toe at every write time, for the deposit figure and to show the deposit is at rest
-        for t in h_write_times(case):
-            out = case / "postProcessing" / "soil_t.csv"
-            subprocess.run([str(args.bindir / "tfsphToCsv"), "-case", str(case), "--block", "soil",
-                            "--time", repr(t), "--output", str(out)], env=h.child_env(args.bindir),
-                           check=True, capture_output=True)
-            with open(out) as f:
-                xs = [float(r["x"]) for r in csv.DictReader(f)]
-            toes.append({"dx": dx, "t": t, "toe": max(xs) + 0.5 * dx})
-        print(f"  accuracy: dx {dx:g}  N {res['particles']:5d}  {res['steps']} steps  {res['solver_wall_s']:7.1f} s  "
-              f"toe {dep['toe']:.4f} m  error {100 * dep['runout_error']:.1f} %  height at wall "
-              f"{dep['height_at_wall']:.4f} m  max|v| {dep['vmax_end']:.2g} m/s  others "
-              f"{res['others_cpus_during']:.2f} CPUs", flush=True)
-    return rows, toes
-
-
-def h_write_times(case):
-    import xml.etree.ElementTree as ET
-    root = ET.parse(case / "VTK" / f"{case.name}.pvd").getroot()
-    return sorted({float(d.get("timestep")) for d in root.iter("DataSet") if d.get("name") == "soil"})
+    rows = []
+    for variant in args.variants:
+        for dx in args.accuracy_dx:
+            case = runs_dir / f"acc_{variant}_dx{dx:g}"
+            res = logged_run(case) if args.reuse and (case / "log.tfsphSolver").exists() else None
+            if res is None:
+                make_case(case, dx, args.end_time, args.end_time, VARIANTS[variant])
+                res = h.solver_run(args.bindir, case, args.accuracy_config)
+            dep = deposit(args.bindir, case, dx)
+            res.update({"variant": variant, "dx": dx, "H0_dx": round(H0 / dx), **dep})
+            rows.append(res)
+            print(f"  accuracy: {variant:16s} dx {dx:g}  N {res['particles']:5d}  {res['steps']} steps  "
+                  f"{res['solver_wall_s']:7.1f} s ({res['config']})  toes {dep['toe10']:.4f} / {dep['toe5']:.4f} m  "
+                  f"farthest {dep['farthest']:.4f} m  RMS {dep['rms_mm']:.2f} mm  max|v| {dep['vmax_end']:.2g} m/s",
+                  flush=True)
+    return rows
 
 
 def describe_case(runs_dir):
@@ -223,44 +250,59 @@ def plot_speed(summary, path):
     plt.close(fig)
 
 
-def plot_accuracy(rows, path):
+def plot_convergence(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    sel = sorted(rows, key=lambda r: -r["dx"])
-    ax.plot([r["solver_wall_s"] for r in sel], [100 * r["runout_error"] for r in sel], "-o", color="C3")
-    for r in sel:
-        ax.annotate(f"dx={r['dx']:g}: toe {r['toe']:.3f} m", (r["solver_wall_s"], 100 * r["runout_error"]),
-                    textcoords="offset points", xytext=(4, -10), fontsize=7)
-    half = 100 * (TOE_BAND[1] - TOE_REF) / TOE_REF
-    ax.axhspan(0, half, color="C2", alpha=0.15, label=f"toe inside the band [{TOE_BAND[0]:.2f}, {TOE_BAND[1]:.2f}] m")
-    ax.set_xscale("log")
-    ax.set_ylim(0, max(35, 1.2 * max(100 * r["runout_error"] for r in sel)))
-    ax.set_xlabel(f"wall time to t = {sel[0]['t_end']:g} s [s], {h.config_label(sel[0]['config'])}")
-    ax.set_ylabel(f"|toe - {TOE_REF:g} m| / {TOE_REF:g} m [%]")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title("granularCollapse2D runout error (vs the band centre) against cost", fontsize=9)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2")):
+        sel = sorted((r for r in rows if r["variant"] == variant), key=lambda r: r["H0_dx"])
+        n = [r["H0_dx"] for r in sel]
+        axes[0].plot(n, [r["toe10"] for r in sel], "-o", color=colour, label=f"{variant}: 10 mm toe")
+        axes[0].plot(n, [r["toe5"] for r in sel], "--s", color=colour, label=f"{variant}: 5 mm toe")
+        axes[0].plot(n, [r["farthest"] for r in sel], ":^", color=colour, label=f"{variant}: farthest particle")
+        axes[1].plot(n, [r["rms_mm"] for r in sel], "-o", color=colour, label=variant)
+    axes[0].axhspan(TOE10 * (1 - TOL10), TOE10 * (1 + TOL10), color="C2", alpha=0.12, label="10 mm toe band")
+    axes[0].axhline(TOE5, color="k", lw=0.8, ls="--", label=f"experiment: 5 mm at {TOE5} m")
+    axes[0].axhline(TOE10, color="k", lw=0.8, label=f"experiment: 10 mm at {TOE10} m")
+    axes[1].axhline(1e3 * TOL_RMS, color="C2", ls="--", label="acceptance")
+    ticks = sorted({r["H0_dx"] for r in rows})
+    for ax in axes:
+        ax.set_xscale("log", base=2)
+        ax.set_xticks(ticks, [f"H0/{n}" for n in ticks])
+        ax.set_xlabel("resolution H0 / dx")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=6)
+    axes[0].set_ylabel("x [m]")
+    axes[1].set_ylabel("surface RMS against the experiment [mm]")
+    fig.suptitle("granularCollapse2D: the deposit against resolution (t = 1 s)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
-def plot_toes(toes, path):
+def plot_accuracy(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    for dx in sorted({t["dx"] for t in toes}, reverse=True):
-        sel = [t for t in toes if t["dx"] == dx]
-        ax.plot([t["t"] for t in sel], [t["toe"] for t in sel], "-", label=f"dx = {dx:g} m")
-    ax.axhspan(*TOE_BAND, color="C2", alpha=0.15, label="acceptance band")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("toe = max x + dx/2 [m]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title("granularCollapse2D toe against time", fontsize=9)
+    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2")):
+        sel = sorted((r for r in rows if r["variant"] == variant), key=lambda r: r["solver_wall_s"])
+        ax.plot([r["solver_wall_s"] for r in sel], [100 * abs(r["toe10_error"]) for r in sel], "-o", color=colour,
+                label=f"{variant}: |10 mm toe error|")
+        ax.plot([r["solver_wall_s"] for r in sel], [100 * abs(r["toe5_error"]) for r in sel], "--s", color=colour,
+                label=f"{variant}: |5 mm toe error|")
+        for r in sel:
+            ax.annotate(f"H0/{r['H0_dx']}", (r["solver_wall_s"], 100 * abs(r["toe10_error"])),
+                        textcoords="offset points", xytext=(4, 4), fontsize=6)
+    ax.axhline(100 * TOL10, color="C2", ls="--", lw=1, label="10 mm toe tolerance")
+    ax.axhline(100 * TOL5, color="C1", ls="--", lw=1, label="5 mm toe tolerance")
+    ax.set_xscale("log")
+    ax.set_xlabel("solver wall time to t = 1 s [s] (one thread of the shared 2-core machine)")
+    ax.set_ylabel("toe error against the experiment [%]")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=6)
+    ax.set_title("granularCollapse2D: accuracy against cost", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -285,17 +327,20 @@ def write_markdown(path, info, summary, acc, settings):
                                 f"{s['median_maxrss_mib']:.1f}", f"{s['median_cpus_used']:.2f}",
                                 f"{s['median_others_cpus']:.2f}", f"{s['median_load1']:.1f}"] for s in summary]), ""]
     if acc:
-        lines += [f"## Runout vs cost (to t = {acc[0]['t_end']:g} s, {h.config_label(acc[0]['config'])})", "",
-                  f"Runout error = |toe - {TOE_REF:g} m| / {TOE_REF:g} m, {TOE_REF:g} m = the centre of the "
-                  f"acceptance band [{TOE_BAND[0]:.2f}, {TOE_BAND[1]:.2f}] m (inside the band: error <= "
-                  f"{100 * (TOE_BAND[1] - TOE_REF) / TOE_REF:.1f} %).", "",
-                  h.fmt_table(["dx [m]", "L0/dx", "N", "steps", "solver wall [s]", "particle-steps/s", "toe [m]",
-                               "runout error [%]", "in band", "height at wall [m]", "max speed at end [m/s]",
-                               "others [CPUs]", "load1"],
-                              [[f"{r['dx']:g}", r["L0_dx"], r["particles"], r["steps"], f"{r['solver_wall_s']:.1f}",
-                                f"{r['particle_steps_per_s']:.3g}", f"{r['toe']:.4f}", f"{100 * r['runout_error']:.1f}",
-                                "yes" if r["in_band"] else "no", f"{r['height_at_wall']:.4f}", f"{r['vmax_end']:.2g}",
-                                f"{r['others_cpus_during']:.2f}", f"{r['load1_before']:.1f}"] for r in acc]), ""]
+        lines += ["## The deposit against resolution and cost (t = 1 s)", "",
+                  f"Toes where the deposit is 10 mm and 5 mm thick (experiment {TOE10} and {TOE5} m; acceptance "
+                  f"{100 * TOL10:g} % and {100 * TOL5:g} %, at dx <= 2.5 mm), the farthest particle, the surface RMS "
+                  f"against the experiment's 23 points (acceptance {1e3 * TOL_RMS:g} mm); `accepted`: every check of "
+                  "the validation file, at rest (max |v| < 1e-3 m/s) included.", "",
+                  h.fmt_table(["variant", "dx [m]", "H0/dx", "N", "steps", "solver wall [s]", "run", "10 mm toe [m]",
+                               "5 mm toe [m]", "farthest [m]", "RMS [mm]", "height at wall [m]", "max speed [m/s]",
+                               "accepted"],
+                              [[r["variant"], f"{r['dx']:g}", r["H0_dx"], r["particles"], r["steps"],
+                                f"{r['solver_wall_s']:.0f}", r["config"],
+                                f"{r['toe10']:.4f} ({100 * r['toe10_error']:+.1f} %)",
+                                f"{r['toe5']:.4f} ({100 * r['toe5_error']:+.1f} %)", f"{r['farthest']:.4f}",
+                                f"{r['rms_mm']:.2f}", f"{r['height_at_wall']:.4f}", f"{r['vmax_end']:.2g}",
+                                "yes" if r["accepted"] else "no"] for r in acc]), ""]
     path.write_text("\n".join(lines))
 
 
@@ -305,12 +350,13 @@ def main():
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--speed-dx", default="0.005,0.0025", help="dx of the speed runs [m]")
     ap.add_argument("--accuracy-dx", default="0.01,0.005,0.0025", help="dx of the accuracy runs [m]")
+    ap.add_argument("--variants", default="base,noWallViscosity,heavySoft", help=f"of {', '.join(VARIANTS)}")
+    ap.add_argument("--reuse", action="store_true", help="take finished runs already in the runs directory")
     ap.add_argument("--threads", default="1p,2p", help="speed configurations (as damBreak2D.py; p = passive)")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--speed-timeout", type=float, default=300.0)
     ap.add_argument("--accuracy-config", default="2p")
-    ap.add_argument("--end-time", type=float, default=0.6, help="endTime of the accuracy runs [s]")
-    ap.add_argument("--write-interval", type=float, default=0.02, help="writeInterval of the accuracy runs [s]")
+    ap.add_argument("--end-time", type=float, default=1.0, help="endTime (= writeInterval) of the accuracy runs [s]")
     ap.add_argument("--skip-speed", action="store_true", help="reuse the speed CSV of --results")
     ap.add_argument("--skip-accuracy", action="store_true", help="reuse the accuracy CSVs of --results")
     ap.add_argument("--results")
@@ -320,6 +366,9 @@ def main():
         args.speed_dx, args.accuracy_dx, args.repeats = "0.01,0.005", "0.01", 1
     args.speed_dx = [float(x) for x in args.speed_dx.split(",")]
     args.accuracy_dx = [float(x) for x in args.accuracy_dx.split(",")]
+    args.variants = args.variants.split(",")
+    if any(v not in VARIANTS for v in args.variants):
+        sys.exit(f"--variants: allowed {', '.join(VARIANTS)}")
     args.configs = args.threads.split(",")
     runs_dir = HERE / "runs" / ("gc_quick" if args.quick else "gc_full")
     results = Path(args.results) if args.results else (runs_dir / "results" if args.quick else HERE / "results")
@@ -350,14 +399,12 @@ def main():
     summary = summarize_speed(speed_runs, args.configs)
     h.write_csv(speed_csv, summary)
 
-    acc_csv, toes_csv = results / "granularCollapse2D_accuracy.csv", results / "granularCollapse2D_toes.csv"
+    acc_csv = results / "granularCollapse2D_accuracy.csv"
     if args.skip_accuracy:
         acc = h.read_csv(acc_csv) if acc_csv.exists() else []
-        toes = h.read_csv(toes_csv) if toes_csv.exists() else []
     else:
-        acc, toes = accuracy_phase(args, runs_dir)
+        acc = accuracy_phase(args, runs_dir)
         h.write_csv(acc_csv, acc)
-        h.write_csv(toes_csv, toes)
 
     settings = (f"Case: `tutorials/granularCollapse2D` as it was when the runs were made ({describe_case(runs_dir)}); "
                 f"only `particleSpacing`, `endTime` and `writeInterval` changed. "
@@ -372,8 +419,8 @@ def main():
         if summary:
             plot_speed(summary, figures / "granularCollapse2D_speed.png")
         if acc:
-            plot_accuracy(acc, figures / "granularCollapse2D_runout_vs_time.png")
-            plot_toes(toes, figures / "granularCollapse2D_toe.png")
+            plot_convergence(acc, figures / "granularCollapse2D_convergence.png")
+            plot_accuracy(acc, figures / "granularCollapse2D_accuracy_vs_time.png")
     except ImportError as e:
         print(f"no figures ({e}); run with /usr/bin/python3 (Debian matplotlib)")
     print((results / "granularCollapse2D.md").read_text())

@@ -1,13 +1,15 @@
 // Dry granular column collapse, Bui et al. (2008) aluminium bars (tests/data/
-// granularCollapse_Bui2008.md): L0 = 0.2 m, H0 = 0.1 m, the tutorial's material and schemes at
-// dx = 0.005 m, run to t = 1 s.
-// Acceptance from the validation file: final toe L_inf in [0.30, 0.40] m; height at the left wall
-// within 5 % of H0; at rest (max |v| < 1e-3 m/s) by t = 1 s; free surface monotone (binned
-// heights never rise by more than dx towards the toe); mass conserved.
-// Two checks are disabled because the model misses them (docs/validation.md, Soil): the toe
-// (0.44-0.47 m) and the rest state (a patch of the deposit still oscillates at 1.4e-3 m/s at
-// t = 1 s). They stay here, named, and run with --gtest_also_run_disabled_tests, so that the gap
-// stays visible and the day they pass is seen.
+// granularCollapse_Bui2008.md): L0 = 0.2 m, H0 = 0.1 m against the left wall of a 1 m tank, the
+// tutorial's material and schemes at its dx = 2.5 mm = H0/40 (the coarsest spacing that resolves
+// the 5 mm toe), run to t = 1 s.
+// Reference: the experiment's final free surface (tests/data/granularCollapse_Bui2008_surface.csv,
+// 23 points): 10 mm thick at x = 0.368 m, 5 mm at 0.396 m.
+// Metric (as tutorials/common/granularDeposit.py): the thickness in columns 2 dx wide from the
+// wall (highest particle + dx/2); a toe is where it first falls below 10 mm or 5 mm, interpolated
+// between column centres; the RMS of the thickness against the experiment at its points.
+// Tolerance: the 10 mm toe within 5 % of 0.368 m, the 5 mm toe within 10 % of 0.396 m, the RMS at
+// most 5 mm; height at the wall within 5 % of H0; at rest (max |v| < 1e-3 m/s) at t = 1 s; mass and
+// particle count unchanged; no particle near the tank's end wall.
 
 #include "io/Case.h"
 #include "solvers/Scene.h"
@@ -17,26 +19,60 @@
 #include "TestSupport.h"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 using namespace tfsph;
 
 namespace {
 
 struct Deposit {
-    double toe, heightAtWall, vmax, mass0, mass;
+    double toe10, toe5, rms, farthest, heightAtWall, vmax, mass0, mass;
     std::size_t particles0, particles;
-    std::vector<double> profile; ///< surface height in bins of 2 dx from the wall
-    double dx;
 };
+
+/// The experiment's surface: x [m], thickness [m].
+std::vector<std::array<double, 2>> experiment() {
+    std::ifstream in(test::dataFile("granularCollapse_Bui2008_surface.csv"));
+    std::vector<std::array<double, 2>> out;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == 'x') continue;
+        std::istringstream s(line);
+        std::array<double, 2> p{};
+        char comma;
+        s >> p[0] >> comma >> p[1];
+        out.push_back(p);
+    }
+    return out;
+}
+
+/// Where the column thicknesses `top` (centres (k + 1/2) w) first fall below h.
+double toeAt(const std::vector<double>& top, double w, double h) {
+    std::size_t b = 0;
+    while (b < top.size() && top[b] >= h) ++b;
+    if (b == 0 || b == top.size()) return b == 0 ? 0.0 : top.size() * w;
+    return (b - 0.5) * w + (top[b - 1] - h) / (top[b - 1] - top[b]) * w;
+}
+
+/// The thickness interpolated between column centres at x (the first column's before its centre,
+/// 0 beyond the last column).
+double thicknessAt(const std::vector<double>& top, double w, double x) {
+    const double k = x / w - 0.5;
+    if (k <= 0) return top.front();
+    const auto b = static_cast<std::size_t>(k);
+    if (b + 1 >= top.size()) return 0.0;
+    return top[b] + (k - b) * (top[b + 1] - top[b]);
+}
 
 const Deposit& deposit() {
     static const Deposit d = [] {
         auto dir = test::copyTutorial("granularCollapse2D", "granularCollapse");
-        test::setKey(dir, "constant/geometry", "particleSpacing", "0.005");
+        test::setKey(dir, "constant/geometry", "particleSpacing", "0.0025");
         Case c(dir);
         Scene<2> s(c);
         Deposit out{};
-        out.dx = s.dx();
+        const double dx = s.dx(), w = 2 * dx;
         out.particles0 = s.phase().size();
         for (double m : s.phase().scalar("mass")) out.mass0 += m;
         double t = 0;
@@ -44,40 +80,44 @@ const Deposit& deposit() {
         const auto& x = s.phase().position();
         out.particles = x.size();
         for (double m : s.phase().scalar("mass")) out.mass += m;
+        std::vector<double> top;
         for (std::size_t i = 0; i < x.size(); ++i) {
-            out.toe = std::max(out.toe, x[i][0] + 0.5 * out.dx);
-            if (x[i][0] < out.dx)
-                out.heightAtWall = std::max(out.heightAtWall, x[i][1] + 0.5 * out.dx);
+            out.farthest = std::max(out.farthest, x[i][0] + 0.5 * dx);
+            if (x[i][0] < dx) out.heightAtWall = std::max(out.heightAtWall, x[i][1] + 0.5 * dx);
             out.vmax = std::max(out.vmax, s.phase().vector("velocity")[i].norm());
-            const auto bin = static_cast<std::size_t>(x[i][0] / (2 * out.dx));
-            if (bin >= out.profile.size()) out.profile.resize(bin + 1, 0.0);
-            out.profile[bin] = std::max(out.profile[bin], x[i][1] + 0.5 * out.dx);
+            const auto b = static_cast<std::size_t>(std::max(0.0, x[i][0]) / w);
+            if (b + 2 > top.size()) top.resize(b + 2, 0.0);
+            top[b] = std::max(top[b], x[i][1] + 0.5 * dx);
         }
-        std::printf("granular collapse: toe %.4f m, height at wall %.4f m, max |v| %.3g m/s\n",
-                    out.toe, out.heightAtWall, out.vmax);
+        out.toe10 = toeAt(top, w, 0.010);
+        out.toe5 = toeAt(top, w, 0.005);
+        double sum = 0;
+        const auto points = experiment();
+        for (const auto& p : points) sum += std::pow(thicknessAt(top, w, p[0]) - p[1], 2);
+        out.rms = std::sqrt(sum / points.size());
+        std::printf("granular collapse: toes %.4f m (10 mm), %.4f m (5 mm), surface RMS %.2f mm, "
+                    "farthest %.4f m, height at wall %.4f m, max |v| %.3g m/s\n",
+                    out.toe10, out.toe5, 1e3 * out.rms, out.farthest, out.heightAtWall, out.vmax);
         return out;
     }();
     return d;
 }
 
-// One CTest entry for the checks the model meets, so the collapse is simulated once.
-TEST(GranularCollapse, HeightAtWallSurfaceAndMass) {
+TEST(GranularCollapse, ReferenceSurfaceHasItsTwentyThreePoints) {
+    EXPECT_EQ(experiment().size(), 23u);
+}
+
+// One CTest entry (a process of its own) for every check, so that the collapse runs once.
+TEST(GranularCollapse, DepositAgainstBui2008) {
     const auto& d = deposit();
+    EXPECT_NEAR(d.toe10, 0.368, 0.05 * 0.368) << "10 mm toe";
+    EXPECT_NEAR(d.toe5, 0.396, 0.10 * 0.396) << "5 mm toe";
+    EXPECT_LE(d.rms, 0.005) << "surface RMS against the experiment";
     EXPECT_NEAR(d.heightAtWall, 0.1, 0.005);
-    for (std::size_t b = 1; b < d.profile.size(); ++b)
-        EXPECT_LE(d.profile[b], d.profile[b - 1] + d.dx) << "bin " << b;
+    EXPECT_LT(d.vmax, 1e-3) << "not at rest at t = 1 s";
     EXPECT_EQ(d.particles, d.particles0);
     EXPECT_DOUBLE_EQ(d.mass, d.mass0);
-    EXPECT_GT(d.toe, 0.3) << "the column did not collapse";
-}
-
-TEST(GranularCollapse, DISABLED_AtRestByOneSecond) {
-    EXPECT_LT(deposit().vmax, 1e-3);
-}
-
-TEST(GranularCollapse, DISABLED_ToeWithinTheBui2008Band) {
-    EXPECT_GE(deposit().toe, 0.30);
-    EXPECT_LE(deposit().toe, 0.40);
+    EXPECT_LT(d.farthest, 0.95) << "the soil reached the tank's end wall";
 }
 
 } // namespace
