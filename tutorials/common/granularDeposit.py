@@ -37,9 +37,8 @@ def rms(centres, top, x_exp, h_exp):
 
 
 def read_surface(path):
-    """The experiment's surface (x, h) [m] from its CSV (comment lines start with #)."""
-    data = np.loadtxt(path, delimiter=",", comments="#", skiprows=0, converters=None,
-                      dtype=str)
-    rows = [r for r in data if not r[0].startswith("x")]
+    """The experiment's surface (x, h) [m] from its CSV: comment lines (#), a header "x,h", rows."""
+    with open(path) as f:
+        rows = [line.split(",") for line in f if line.strip() and not line.startswith(("#", "x"))]
     xh = np.array(rows, dtype=float)
     return xh[:, 0], xh[:, 1]
