@@ -194,11 +194,11 @@ void TwoFluidMixture<D>::wallSolidFraction(CoupledState<D>& s, std::size_t w) co
     }
 }
 
-/// Eq. 23: phi_l = 1 - sum_j V_j phi_j W_aj over the soil and the walls, V_j phi_j the solid
-/// volume of j; normalised (NORM), the sum over max(sum_j V_j W_aj, S_ref).
+/// Calls out(a, sums) at every water particle a with the sums of Terms over the soil and the walls
+/// standing for it, read at a's position alone.
 template <int D>
-template <bool PER, bool NORM>
-void TwoFluidMixture<D>::liquidFraction(const CoupledState<D>& s, double* out) const {
+template <bool PER, class Terms, class Out>
+void TwoFluidMixture<D>::atWaterPositions(const CoupledState<D>& s, Out&& out) const {
     const auto& x = s.fluid.position();
     const auto sources = soilSources(s);
     const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
@@ -208,10 +208,21 @@ void TwoFluidMixture<D>::liquidFraction(const CoupledState<D>& s, double* out) c
         const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}, 1.0};
         MixtureSums<D> sums;
         for (const auto& src : sources)
-            mixtureNeighbours<D, PER, typename MixtureSelection<false, NORM>::VolumeFraction>(
-                water, src.fields, src.list->begin(a), src.list->size(a), c, sums);
-        out[a] = 1.0 - (NORM ? normalisation_.solidFraction(sums) : sums.solidVolume);
+            mixtureNeighbours<D, PER, Terms>(water, src.fields, src.list->begin(a),
+                                             src.list->size(a), c, sums);
+        out(a, sums);
     }
+}
+
+/// Eq. 23: phi_l = 1 - sum_j V_j phi_j W_aj over the soil and the walls, V_j phi_j the solid
+/// volume of j; normalised (NORM), the sum over max(sum_j V_j W_aj, S_ref).
+template <int D>
+template <bool PER, bool NORM>
+void TwoFluidMixture<D>::liquidFraction(const CoupledState<D>& s, double* out) const {
+    atWaterPositions<PER, typename MixtureSelection<false, NORM>::VolumeFraction>(
+        s, [&](std::ptrdiff_t a, const MixtureSums<D>& sums) {
+            out[a] = 1.0 - (NORM ? normalisation_.solidFraction(sums) : sums.solidVolume);
+        });
 }
 
 template <int D> void TwoFluidMixture<D>::updateLiquidFraction(CoupledState<D>& s) const {
@@ -322,21 +333,12 @@ void TwoFluidMixture<D>::porePressure(CoupledState<D>& s) const {
 template <int D>
 template <bool PER>
 void TwoFluidMixture<D>::exchangeNormaliser(const CoupledState<D>& s) {
-    const auto& x = s.fluid.position();
-    exchangeNormaliser_.assign(x.size(), 1.0);
+    exchangeNormaliser_.assign(s.fluid.size(), 1.0);
     if (!normalised_) return;
-    const auto sources = soilSources(s);
-    const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
-    const auto n = static_cast<std::ptrdiff_t>(x.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t a = 0; a < n; ++a) {
-        const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}, 1.0};
-        MixtureSums<D> sums;
-        for (const auto& src : sources)
-            mixtureNeighbours<D, PER, TermList<term::SoilVolumeSummation>>(
-                water, src.fields, src.list->begin(a), src.list->size(a), c, sums);
-        exchangeNormaliser_[a] = 1.0 / std::max(sums.soilVolume, normalisation_.reference);
-    }
+    atWaterPositions<PER, TermList<term::SoilVolumeSummation>>(
+        s, [&](std::ptrdiff_t a, const MixtureSums<D>& sums) {
+            exchangeNormaliser_[a] = 1.0 / std::max(sums.soilVolume, normalisation_.reference);
+        });
 }
 
 template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {

@@ -68,6 +68,8 @@ private:
     std::vector<WaterSource> waterSources(const CoupledState<D>& s) const;
     std::vector<SoilSource> soilSources(const CoupledState<D>& s) const;
     template <bool PER> void wallSolidFraction(CoupledState<D>& s, std::size_t w) const;
+    template <bool PER, class Terms, class Out>
+    void atWaterPositions(const CoupledState<D>& s, Out&& out) const;
     template <bool PER, bool NORM> void liquidFraction(const CoupledState<D>& s, double* out) const;
     void updateLiquidFraction(CoupledState<D>& s) const;
     void updateSoilFraction(const ParticleSet<D>& solid) const;

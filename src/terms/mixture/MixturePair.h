@@ -57,6 +57,16 @@ template <int D> struct MixturePairGeometry {
     double w, f;
 };
 
+/// v_aj . grad_a W_aj between water particle a and soil (or wall) particle j, with
+/// grad_a W_aj = -f e (e = x_j - x_a): the rate of Eq. 23's kernel as the two move.
+template <int D>
+double approachRate(const MixtureWater<D>& a, const MixtureSoilSource<D>& n, std::uint32_t j,
+                    const MixturePairGeometry<D>& g) {
+    double vg = 0.0;
+    for (int d = 0; d < D; ++d) vg -= (a.v[d] - n.v[j][d]) * g.f * g.e[d];
+    return vg;
+}
+
 template <int D, bool PER> struct MixtureGeometry {
     static MixturePairGeometry<D> of(const MixtureWater<D>& a, const MixtureSoilSource<D>& n,
                                      std::uint32_t j, const MixtureConstants<D, PER>& k) {

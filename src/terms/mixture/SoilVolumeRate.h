@@ -16,9 +16,8 @@ struct SoilVolumeRate {
     static void add(const MixtureWater<D>& a, const MixtureSoilSource<D>& n, std::uint32_t j,
                     const MixturePairGeometry<D>& g, const MixtureConstants<D, PER>&,
                     MixtureSums<D>& acc) {
-        double vg = 0.0;
-        for (int d = 0; d < D; ++d) vg -= (a.v[d] - n.v[j][d]) * g.f * g.e[d];
-        acc.soilVolumeRate += n.m[j] / n.rho[j] * (vg - g.w * n.rhoRate[j] / n.rho[j]);
+        acc.soilVolumeRate +=
+            n.m[j] / n.rho[j] * (approachRate(a, n, j, g) - g.w * n.rhoRate[j] / n.rho[j]);
     }
 };
 

@@ -16,9 +16,7 @@ struct VolumeFractionRate {
     static void add(const MixtureWater<D>& a, const MixtureSoilSource<D>& n, std::uint32_t j,
                     const MixturePairGeometry<D>& g, const MixtureConstants<D, PER>&,
                     MixtureSums<D>& acc) {
-        double vg = 0.0;
-        for (int d = 0; d < D; ++d) vg -= (a.v[d] - n.v[j][d]) * g.f * g.e[d];
-        acc.liquidFractionRate -= n.m[j] / n.rho[j] * n.phi[j] * vg;
+        acc.liquidFractionRate -= n.m[j] / n.rho[j] * n.phi[j] * approachRate(a, n, j, g);
     }
 };
 
