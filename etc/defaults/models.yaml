@@ -50,6 +50,7 @@ artificialStress:
 boundaryCondition:
   dynamic: {clampDensity: true, noSlip: true}
   overflow: {clampDensity: true, noSlip: true}   # removeBeyond: [{point, normal}] required
+  mirror: {}                 # point, normal [m] required (no entry in constant/geometry)
 shape:
   box: {}                    # min, max [m] required
   tank: {layers: 0, open: []}   # min, max [m] inner box; layers 0 = enough to cover the kernel support

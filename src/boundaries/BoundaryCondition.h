@@ -3,12 +3,16 @@
 // set named in constant/geometry). A condition says how the phases interact with its wall
 // particles in the pair loops (WallInteraction), and may hook into the scene: fields it adds to
 // its wall set, particles it inserts into or removes from the phases before each step (an
-// inlet, an overflow), its report line and the state it keeps across a restart. The scene
-// holds one condition per wall set and calls it once per step, never per particle or pair.
+// inlet, an overflow), image particles it makes of the phases (a mirror), its report line and
+// the state it keeps across a restart. The scene holds one condition per wall set, and one per
+// entry of constant/boundaryConditions that makes images instead of holding wall particles; it
+// calls each once per step or list rebuild, never per particle or pair.
 
 #include "core/CellList.h"
 #include "core/Field.h"
 #include "core/ParticleSet.h"
+
+#include <Eigen/Core>
 
 #include <string>
 #include <vector>
@@ -33,11 +37,20 @@ template <int D> struct BoundaryStep {
     std::vector<std::string> phaseNames;
     std::vector<ParticleSet<D>*> phases; ///< the scene's phases, by index
     const std::vector<bool>& actsOn;     ///< the phases the condition's wall set acts on
-    ParticleSet<D>& wall;                ///< the condition's own wall set
+    const std::string& name;             ///< the condition's entry in constant/boundaryConditions
+    ParticleSet<D>* wall;                ///< its own wall set (null for a mirror)
     const Grid<D>& grid;
     double time;   ///< the clock at the start of the step [s]
     double dx;     ///< the particle spacing [m]
     Index& nextId; ///< the next free particle id, for inserted particles
+};
+
+/// Image particles of a phase: parent particle parents[k] has its image at R x + b, where every
+/// vector field of the parent is mapped by R and every tensor field T by R T R^T.
+template <int D> struct ImageMap {
+    Eigen::Matrix<double, D, D> R = Eigen::Matrix<double, D, D>::Identity();
+    Vec<D> b = Vec<D>::Zero();
+    std::vector<std::size_t> parents;
 };
 
 class BoundaryCondition {
@@ -56,6 +69,13 @@ public:
     /// copies such as velocityPrevious included): copy them from the particle it stands for.
     virtual bool beforeStep(BoundaryStep<2>&) { return false; }
     virtual bool beforeStep(BoundaryStep<3>&) { return false; }
+    /// Whether the condition stands for image particles of the phases rather than wall
+    /// particles of its own (it then has no entry in constant/geometry).
+    virtual bool makesImages() const { return false; }
+    /// The parents of the images that phase set `phase` needs for sums of support `radius`
+    /// (every particle whose image may come within `radius` of a particle), and their map.
+    virtual void images(const ParticleSet<2>&, double /*radius*/, ImageMap<2>&) const {}
+    virtual void images(const ParticleSet<3>&, double /*radius*/, ImageMap<3>&) const {}
     /// A line of the scene report beyond the condition's type ("" for none).
     virtual std::string describe() const { return ""; }
     /// State outside the particle fields that outlives a step, as records under `prefix`.

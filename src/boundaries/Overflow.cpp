@@ -66,8 +66,7 @@ template <int D> bool Overflow::remove(BoundaryStep<D>& s) {
         Log::instance().writeFileOnly(fmt::format(
             "Overflow '{}' at t = {:.6g} s: removed {} particle(s) of phase {} ({:.6g} kg); since "
             "t = 0: {} particles, {:.6g} kg",
-            s.wall.name(), s.time, count, s.phaseNames[k], mass, removedCount_[k],
-            removedMass_[k]));
+            s.name, s.time, count, s.phaseNames[k], mass, removedCount_[k], removedMass_[k]));
     }
     return changed;
 }

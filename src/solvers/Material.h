@@ -32,6 +32,14 @@ template <int D> struct SceneFacts {
     double dx, cfl;
 };
 
+/// Image particles of a phase (a mirror, BoundaryCondition::images): a set holding every field
+/// of the phase, set `list` of the scene's lists, that the phase's own pair terms and its wall
+/// sets' sums run over besides the phase itself.
+template <int D> struct ImageSource {
+    const ParticleSet<D>* set;
+    std::size_t list;
+};
+
 /// One phase and what its sums run against, for one stage of one step.
 template <int D> struct PhaseState {
     ParticleSet<D>& set;
@@ -43,6 +51,7 @@ template <int D> struct PhaseState {
     PhaseTimes& times;
     double time;   ///< the scene's clock [s]
     double lastDt; ///< the step before this one [s] (the estimate before the first step)
+    std::vector<ImageSource<D>> images; ///< the phase's image sets
 };
 
 template <int D> class Material {

@@ -21,7 +21,9 @@ template <int D>
 void NeighbourLists<D>::attach(const Grid<D>& grid, double support,
                                const std::vector<ParticleSet<D>*>& moving,
                                const std::vector<ParticleSet<D>*>& fixed, bool selfPairs,
-                               const std::vector<std::pair<std::size_t, std::size_t>>& uncoupled) {
+                               const std::vector<std::pair<std::size_t, std::size_t>>& uncoupled,
+                               const std::vector<ParticleSet<D>*>& images,
+                               std::function<void(double)> remake) {
     grid_ = &grid;
     support_ = support;
     selfPairs_ = selfPairs;
@@ -31,8 +33,11 @@ void NeighbourLists<D>::attach(const Grid<D>& grid, double support,
         if (grid.count(d) > 1) skin_ = std::min(skin_, grid.cellSize(d) - support);
     skin_ = std::max(skin_, 0.0);
     moving_ = moving.size();
+    fixed_ = fixed.size();
     sets_ = moving;
     sets_.insert(sets_.end(), fixed.begin(), fixed.end());
+    sets_.insert(sets_.end(), images.begin(), images.end());
+    remake_ = std::move(remake);
     cells_.assign(sets_.size(), CellList<D>());
     lists_.assign(sets_.size() * sets_.size(), NeighbourList());
     uncoupled_.assign(sets_.size() * sets_.size(), 0);
@@ -40,7 +45,7 @@ void NeighbourLists<D>::attach(const Grid<D>& grid, double support,
         uncoupled_[a * sets_.size() + w] = 1;
         uncoupled_[w * sets_.size() + a] = 1;
     }
-    for (std::size_t k = moving_; k < sets_.size(); ++k) cells_[k].build(grid, *sets_[k]);
+    for (std::size_t k = moving_; k < moving_ + fixed_; ++k) cells_[k].build(grid, *sets_[k]);
     invalidate();
 }
 
@@ -70,11 +75,14 @@ template <int D> bool NeighbourLists<D>::update() {
 }
 
 template <int D> void NeighbourLists<D>::build() {
-    // Fixed sets are in cell order since attach: their build only recounts the cells.
-    for (std::size_t k = 0; k < sets_.size(); ++k) cells_[k].build(*grid_, *sets_[k]);
+    // Fixed sets are in cell order since attach: their build only recounts the cells. Images
+    // are remade from the sorted moving sets, then sorted.
+    const double radius = support_ + skin_, r2 = radius * radius;
+    for (std::size_t k = 0; k < moving_; ++k) cells_[k].build(*grid_, *sets_[k]);
+    if (remake_) remake_(radius);
+    for (std::size_t k = moving_; k < sets_.size(); ++k) cells_[k].build(*grid_, *sets_[k]);
     xAtBuild_.resize(moving_);
     for (std::size_t a = 0; a < moving_; ++a) xAtBuild_[a] = sets_[a]->position();
-    const double radius = support_ + skin_, r2 = radius * radius;
     for (std::size_t a = 0; a < sets_.size(); ++a) {
         const auto& xa = sets_[a]->position();
         auto at = [&](std::size_t i) -> const Vec<D>& { return xa[i]; };

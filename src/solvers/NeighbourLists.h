@@ -1,10 +1,13 @@
 #pragma once
 // The neighbour lists of a scene: one Verlet list with a skin (NeighbourList.h) for every ordered
 // pair (destination set, source set) of its particle sets that a pair loop sums over, with one
-// skin and one rebuild rule. Sets are either moving (the phases: sorted by cell at every
-// rebuild, and watched for displacement) or fixed (wall sets: never move, so sorted by cell once,
-// when attached). With N moving and M fixed sets it keeps the lists (moving a, any set b) and
-// (fixed w, moving a); fixed sets do not interact with each other.
+// skin and one rebuild rule. Sets are moving (the phases: sorted by cell at every rebuild, and
+// watched for displacement), // when attached), fixed (wall sets: never move, so sorted by cell
+// once, when attached) or images (the image particles of a mirror: remade from the moving sets at
+// every rebuild, after these are sorted, then sorted themselves; between rebuilds they follow their
+// parents, so the parents' displacement stands for theirs). It keeps the lists (moving a, any set
+// b) and (fixed w, moving or image set b); fixed sets do not interact with each other, and no list
+// has an image set for destination.
 //
 // The cells are one support plus the skin wide, so the 3^D cells around a particle hold every
 // pair a list must keep (a periodic axis too short for three such cells keeps support-wide
@@ -20,6 +23,7 @@
 #include "solvers/NeighbourList.h"
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,10 +46,13 @@ public:
     /// sets must outlive this object, keep their addresses and lie in `grid` (from cellGrid).
     /// `selfPairs`: a particle is a neighbour of itself (r = 0) in its own set's list.
     /// `uncoupled`: pairs (phase a, wall set w) that do not interact (a wall set for some phases
-    /// only): both of their lists stay empty.
+    /// only): both of their lists stay empty. `images` (sets moving.size() + fixed.size(), ...)
+    /// are remade by `remake(radius)` at every rebuild, radius the lists' (support + skin).
     void attach(const Grid<D>& grid, double support, const std::vector<ParticleSet<D>*>& moving,
                 const std::vector<ParticleSet<D>*>& fixed, bool selfPairs,
-                const std::vector<std::pair<std::size_t, std::size_t>>& uncoupled = {});
+                const std::vector<std::pair<std::size_t, std::size_t>>& uncoupled = {},
+                const std::vector<ParticleSet<D>*>& images = {},
+                std::function<void(double)> remake = {});
 
     /// Rebuilds every list (sorting the moving sets by cell) when stale(); true when it did.
     bool update();
@@ -55,7 +62,7 @@ public:
     /// particles are noticed without it.
     void invalidate() { xAtBuild_.clear(); }
 
-    /// The neighbours in set `src` of each particle of set `dst` (not both fixed).
+    /// The neighbours in set `src` of each particle of set `dst` (not both fixed, dst no image).
     const NeighbourList& operator()(std::size_t dst, std::size_t src) const {
         return lists_[dst * sets_.size() + src];
     }
@@ -72,7 +79,10 @@ public:
     void load(CheckpointReader& in, const std::string& prefix);
 
 private:
-    bool kept(std::size_t dst, std::size_t src) const { return dst < moving_ || src < moving_; }
+    bool kept(std::size_t dst, std::size_t src) const {
+        const std::size_t images = moving_ + fixed_;
+        return dst < moving_ || (dst < images && (src < moving_ || src >= images));
+    }
     bool coupled(std::size_t dst, std::size_t src) const {
         return !uncoupled_[dst * sets_.size() + src];
     }
@@ -81,8 +91,9 @@ private:
     const Grid<D>* grid_ = nullptr;
     double support_ = 0.0, skin_ = 0.0;
     bool selfPairs_ = true;
-    std::size_t moving_ = 0;
+    std::size_t moving_ = 0, fixed_ = 0;
     std::vector<ParticleSet<D>*> sets_;
+    std::function<void(double)> remake_;
     std::vector<CellList<D>> cells_;
     std::vector<NeighbourList> lists_;          ///< dst * sets() + src
     std::vector<char> uncoupled_;               ///< dst * sets() + src: kept empty

@@ -1,5 +1,6 @@
 #include "solvers/Scene.h"
 
+#include "boundaries/ImageCopy.h"
 #include "core/Checkpoint.h"
 #include "core/Defaults.h"
 #include "core/Log.h"
@@ -111,10 +112,79 @@ template <int D> void Scene<D>::buildParticles(const Case& c) {
         moving.push_back(&phases_[k].set);
     }
     for (auto& w : walls_) fixed.push_back(&w);
+    buildImages();
+    std::vector<ParticleSet<D>*> images;
+    for (std::size_t m = 0; m < images_.size(); ++m) {
+        images.push_back(&images_[m].set);
+        // An image set is a source for its own phase and the wall sets acting on it.
+        const std::size_t set = phases_.size() + walls_.size() + m, a = images_[m].phase;
+        for (std::size_t b = 0; b < phases_.size(); ++b)
+            if (b != a) uncoupled.emplace_back(b, set);
+        for (std::size_t w = 0; w < walls_.size(); ++w)
+            if (!wallInteraction_[w].actsOn[a]) uncoupled.emplace_back(phases_.size() + w, set);
+    }
     // No self pairs: every sum of a particle runs over its neighbours (a self pair would add
     // exactly zero to each, at the cost of a pair).
-    lists_.attach(grid_, kernel_.supportRadius(), moving, fixed, false, uncoupled);
+    lists_.attach(grid_, kernel_.supportRadius(), moving, fixed, false, uncoupled, images,
+                  [this](double radius) { remakeImages(radius); });
+    // Images that do not fit the domain are refused now, before any output.
+    if (!images_.empty()) lists_.update();
     startInteractions();
+}
+
+/// One image set per image condition and phase it acts on (made at every list rebuild).
+template <int D> void Scene<D>::buildImages() {
+    for (std::size_t c = 0; c < imageConditions_.size(); ++c)
+        for (std::size_t k = 0; k < phases_.size(); ++k) {
+            if (!imageActsOn_[c][k]) continue;
+            for (const auto& in : interactions_)
+                if (in.fluid == k || in.solid == k)
+                    inputError("constant/boundaryConditions: {}: images of phase '{}', which "
+                               "interaction '{}' couples, are not built yet (a mirror acts on "
+                               "uncoupled phases only); set its `phases` to exclude it",
+                               imageNames_[c], phases_[k].name, in.name);
+            const std::string name = imageNames_[c] + "." + phases_[k].name;
+            images_.push_back({c, k, imageStructure(phases_[k].set, name), {}});
+        }
+}
+
+/// The images of every image set, remade from the phases (sorted by cell) for lists of `radius`.
+template <int D> void Scene<D>::remakeImages(double radius) {
+    for (auto& img : images_) {
+        const ParticleSet<D>& phase = phases_[img.phase].set;
+        img.map = ImageMap<D>();
+        imageConditions_[img.condition]->images(phase, radius, img.map);
+        img.set = imageStructure(phase, img.set.name());
+        img.set.resize(img.map.parents.size());
+        auto& parent = img.set.addScalar("imageParent");
+        const ImageCopy<D> copy(phase, img.set, img.map);
+        for (std::size_t k = 0; k < img.map.parents.size(); ++k) {
+            copy.copy(img.map.parents[k], k);
+            parent[k] = static_cast<double>(img.map.parents[k]);
+        }
+        for (const auto& x : img.set.position())
+            for (int d = 0; d < D; ++d)
+                if (x[d] < grid_.lo()[d] || x[d] > grid_.hi()[d])
+                    inputError("constant/boundaryConditions: {}: an image of phase '{}' falls "
+                               "outside the domain, at ({:.6g}); extend the domain "
+                               "(constant/geometry) to hold the images (a mirror's reach twice "
+                               "the kernel support plus the lists' skin, {:.6g} m, beyond its "
+                               "plane)",
+                               imageNames_[img.condition], phase.name(),
+                               fmt::join(x.data(), x.data() + D, ", "), 2.0 * radius);
+    }
+}
+
+/// Every image takes its parent's current fields (before each rate evaluation).
+template <int D> void Scene<D>::refreshImages() {
+    for (auto& img : images_) {
+        matchStructure(phases_[img.phase].set, img.set);
+        const ImageCopy<D> copy(phases_[img.phase].set, img.set, img.map);
+        const auto& parent = img.set.scalar("imageParent");
+        const auto n = static_cast<std::ptrdiff_t>(img.set.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t k = 0; k < n; ++k) copy.copy(static_cast<std::size_t>(parent[k]), k);
+    }
 }
 
 template <int D> std::vector<std::string> Scene<D>::phaseNames() const {
@@ -159,6 +229,9 @@ void Scene<D>::buildWalls(const Dictionary& geometry, const Dictionary& bcs,
     wallInteraction_ = std::move(walls.interaction);
     wallBcNames_ = std::move(walls.bcNames);
     conditions_ = std::move(walls.conditions);
+    imageConditions_ = std::move(walls.imageConditions);
+    imageNames_ = std::move(walls.imageNames);
+    imageActsOn_ = std::move(walls.imageActsOn);
     for (auto& w : walls_) {
         for (auto& p : phases_)
             for (const auto& f : p.material->wallFields()) w.declare(f);
@@ -204,6 +277,10 @@ template <int D> std::string fieldList(const ParticleSet<D>& set) {
 } // namespace
 
 template <int D> PhaseState<D> Scene<D>::state(std::size_t k) const {
+    std::vector<ImageSource<D>> images;
+    for (std::size_t m = 0; m < images_.size(); ++m)
+        if (images_[m].phase == k)
+            images.push_back({&images_[m].set, phases_.size() + walls_.size() + m});
     // The materials' stages take the scene's sets by reference; the const stages (time-step
     // limits) only read them.
     auto& self = const_cast<Scene<D>&>(*this);
@@ -215,7 +292,8 @@ template <int D> PhaseState<D> Scene<D>::state(std::size_t k) const {
             phases_.size(),
             times_,
             time_,
-            lastDt_};
+            lastDt_,
+            std::move(images)};
 }
 
 template <int D> std::vector<IntegratedSet<D>> Scene<D>::integratedSets() {
@@ -234,6 +312,7 @@ template <int D> void Scene<D>::computeRates() {
     {
         ScopedPhase t(times_, Phase::neighbours);
         lists_.update();
+        refreshImages();
     }
     for (std::size_t k = 0; k < phases_.size(); ++k) {
         PhaseState<D> s = state(k);
@@ -336,10 +415,17 @@ template <int D> bool Scene<D>::boundariesBeforeStep() {
     std::vector<ParticleSet<D>*> sets;
     for (auto& p : phases_) sets.push_back(&p.set);
     bool changed = false;
+    const std::vector<std::string> names = phaseNames();
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         BoundaryStep<D> step{
-            phaseNames(), sets, wallInteraction_[w].actsOn, walls_[w], grid_, time_, dx_, nextId_};
+            names, sets,   wallInteraction_[w].actsOn, walls_[w].name(), &walls_[w], grid_, time_,
+            dx_,   nextId_};
         changed = conditions_[w]->beforeStep(step) || changed;
+    }
+    for (std::size_t c = 0; c < imageConditions_.size(); ++c) {
+        BoundaryStep<D> step{names, sets, imageActsOn_[c], imageNames_[c], nullptr, grid_,
+                             time_, dx_,  nextId_};
+        changed = imageConditions_[c]->beforeStep(step) || changed;
     }
     return changed;
 }
@@ -437,6 +523,9 @@ template <int D> std::vector<std::string> Scene<D>::describe() const {
         if (!line.empty())
             out.push_back(fmt::format("  {} ({}): {}", walls_[w].name(), wallBcNames_[w], line));
     }
+    for (std::size_t c = 0; c < imageConditions_.size(); ++c)
+        out.push_back(fmt::format("  {}: {}{}", imageNames_[c], imageConditions_[c]->describe(),
+                                  actsOnList(WallInteraction{true, true, imageActsOn_[c]})));
     for (const auto& in : interactions_) {
         const auto lines = in.model->describe(fmt::format(
             "{} ({}, {} + {})", in.name, in.type, phases_[in.fluid].name, phases_[in.solid].name));
@@ -456,6 +545,7 @@ template <int D> std::vector<std::string> Scene<D>::describe() const {
 template <int D> void Scene<D>::saveState(CheckpointWriter& out) const {
     for (const auto& p : phases_) out.set(p.set);
     for (const auto& w : walls_) out.set(w);
+    for (const auto& img : images_) out.set(img.set);
     out.integer("Scene.nextId", nextId_);
     out.scalar("Scene.time", time_);
     out.scalar("Scene.lastDt", lastDt_);
@@ -472,6 +562,14 @@ template <int D> void Scene<D>::saveState(CheckpointWriter& out) const {
 template <int D> void Scene<D>::loadState(CheckpointReader& in) {
     for (auto& p : phases_) in.set(p.set);
     for (auto& w : walls_) in.set(w);
+    for (auto& img : images_) {
+        img.set = imageStructure(phases_[img.phase].set, img.set.name());
+        img.set.addScalar("imageParent");
+        in.set(img.set);
+        img.map = ImageMap<D>();
+        imageConditions_[img.condition]->images(phases_[img.phase].set, 0.0, img.map);
+        img.map.parents.clear();
+    }
     nextId_ = in.integer("Scene.nextId");
     time_ = in.scalar("Scene.time");
     lastDt_ = in.scalar("Scene.lastDt");

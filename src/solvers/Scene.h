@@ -90,6 +90,9 @@ private:
     void reportReducedStep(double dt, double requested);
     void checkParticles() const;
     bool boundariesBeforeStep();
+    void buildImages();
+    void remakeImages(double radius);
+    void refreshImages();
 
     ParticleChecks checks_;
     VtkFormat vtkFormat_;
@@ -104,7 +107,17 @@ private:
     std::vector<WallInteraction> wallInteraction_;
     std::vector<std::string> wallBcNames_;
     std::vector<std::unique_ptr<BoundaryCondition>> conditions_; ///< one per wall set
-    /// Sets: the phases 0 .. P-1, then wall set w as P + w.
+    /// The image particles of phase `phase` made by image condition `condition`.
+    struct SceneImages {
+        std::size_t condition, phase;
+        ParticleSet<D> set;
+        ImageMap<D> map;
+    };
+    std::vector<std::unique_ptr<BoundaryCondition>> imageConditions_;
+    std::vector<std::string> imageNames_;
+    std::vector<std::vector<bool>> imageActsOn_;
+    std::vector<SceneImages> images_;
+    /// Sets: the phases 0 .. P-1, then wall set w as P + w, then image set m as P + W + m.
     NeighbourLists<D> lists_;
     Index nextId_ = 0;
     double time_ = 0.0, lastDt_ = 0.0;

@@ -80,6 +80,33 @@ std::vector<bool> wallPhases(const Dictionary& bc, const std::vector<std::string
 }
 } // namespace
 
+/// The entries of constant/boundaryConditions that name no wall set: conditions that make images.
+template <int D>
+void buildImageConditions(const Dictionary& bcs, const std::vector<std::string>& phases,
+                          WallSets<D>& out) {
+    std::vector<std::string> walls;
+    for (const auto& w : out.sets) walls.push_back(w.name());
+    for (const auto& name : bcs.keys()) {
+        if (name == "periodic" || std::find(walls.begin(), walls.end(), name) != walls.end())
+            continue;
+        const Dictionary bc = bcs.sub(name);
+        if (!bc.has("type"))
+            bcs.fail(name, fmt::format("'{}' is no wall set of constant/geometry (wall sets: {}) "
+                                       "and no condition without particles (type: mirror)",
+                                       name, fmt::join(walls, ", ")));
+        auto condition = Registry<BoundaryCondition>::instance().create(bc);
+        if (!condition->makesImages())
+            bcs.fail(name, fmt::format("'{}' is no wall set of constant/geometry (wall sets: {}); "
+                                       "a {} needs its wall particles there (only a mirror stands "
+                                       "alone)",
+                                       name, fmt::join(walls, ", "), bc.get<std::string>("type")));
+        condition->configure(D);
+        out.imageConditions.push_back(std::move(condition));
+        out.imageNames.push_back(name);
+        out.imageActsOn.push_back(wallPhases(bc, phases));
+    }
+}
+
 template <int D>
 WallSets<D> buildWallSets(const Dictionary& geometry, const Dictionary& bcs,
                           const ShapeContext& ctx, const Grid<D>& grid,
@@ -114,7 +141,13 @@ WallSets<D> buildWallSets(const Dictionary& geometry, const Dictionary& bcs,
         out.interaction.push_back(interaction);
         out.bcNames.push_back(bc.get<std::string>("type"));
         for (const auto& f : out.conditions.back()->wallFields()) out.sets.back().declare(f);
+        if (out.conditions.back()->makesImages())
+            bc.fail("type", fmt::format("a {} makes image particles and holds none of its own: "
+                                        "remove wall set '{}' from constant/geometry and keep "
+                                        "its entry here",
+                                        out.bcNames.back(), name));
     }
+    buildImageConditions(bcs, phases, out);
     return out;
 }
 

@@ -53,10 +53,16 @@ template <int D> struct WallSets {
     std::vector<WallInteraction> interaction;
     std::vector<std::string> bcNames;
     std::vector<std::unique_ptr<BoundaryCondition>> conditions; ///< one per set
+    /// The conditions that make images instead (mirrors), with their names and phases.
+    std::vector<std::unique_ptr<BoundaryCondition>> imageConditions;
+    std::vector<std::string> imageNames;
+    std::vector<std::vector<bool>> imageActsOn;
 };
 
 /// Generates every entry of constant/geometry's `walls` with its boundary condition and the
-/// phases it acts on; a set may not take the name of a phase. Ids continue from `nextId`.
+/// phases it acts on; a set may not take the name of a phase. Ids continue from `nextId`. The
+/// other entries of constant/boundaryConditions (besides `periodic`) are conditions that make
+/// images (a mirror) and hold no wall particles.
 template <int D>
 WallSets<D> buildWallSets(const Dictionary& geometry, const Dictionary& bcs,
                           const ShapeContext& ctx, const Grid<D>& grid,

@@ -167,6 +167,31 @@ std::vector<BrokenCase> corpus() {
                  "{type: overflow, removeBeyond: [{point: [0, 0.3, 0], normal: [0, 1, 0]}]}");
          },
          {"constant/boundaryConditions:", "removeBeyond[0].normal", "2 numbers"}},
+        {"mirrorGivenWallParticles",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "walls",
+                 "{type: mirror, point: [0, 0], normal: [1, 0]}");
+         },
+         {"constant/boundaryConditions:", "walls.type", "makes image particles",
+          "remove wall set 'walls' from constant/geometry"}},
+        {"mirrorWithZeroNormal",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "symmetry",
+                 "{type: mirror, point: [0, 0], normal: [0, 0]}");
+         },
+         {"constant/boundaryConditions:", "symmetry.normal", "must not be zero"}},
+        {"mirrorImagesOutsideTheDomain",
+         [](auto d) {
+             set(d, "constant/geometry", "domain.min", "[-0.005, -0.01]");
+             set(d, "constant/boundaryConditions", "symmetry",
+                 "{type: mirror, point: [0, 0], normal: [1, 0]}");
+         },
+         {"constant/boundaryConditions:", "symmetry", "falls outside the domain",
+          "extend the domain"}},
+        {"conditionWithoutWallSet",
+         [](auto d) { set(d, "constant/boundaryConditions", "outlet", "{type: dynamic}"); },
+         {"constant/boundaryConditions:", "'outlet' is no wall set", "wall sets: walls",
+          "only a mirror stands alone"}},
         {"unknownShape",
          [](auto d) { set(d, "constant/geometry", "blocks[0].shape", "circle"); },
          {"constant/geometry:", "unknown shape 'circle'", "box, tank"}},

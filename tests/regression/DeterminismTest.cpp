@@ -77,6 +77,11 @@ TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsOverflow2D) {
     expectOneChecksum(test::drainingColumn("determinismOverflow"), 70);
 }
 
+TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsMirror2D) {
+    expectOneChecksum(test::symmetricColumn("determinismMirrorWater", "water", true), 100);
+    expectOneChecksum(test::symmetricColumn("determinismMirrorSoil", "soil", true), 100);
+}
+
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical2D) {
     auto dir = test::copyTutorial("damBreak2D", "determinism2D");
     test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");

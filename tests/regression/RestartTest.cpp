@@ -97,6 +97,13 @@ TEST(Restart, ResumedSceneIsBitwiseIdenticalWhileAnOverflowRemoves) {
     EXPECT_LT(n[2], n[1]) << "and after it";
 }
 
+// Image particles remade at every list rebuild (a mirror): the images and their lists continue
+// bit for bit, water and soil.
+TEST(Restart, ResumedSceneIsBitwiseIdenticalWithAMirror) {
+    expectSameAfterRestart(test::symmetricColumn("restartMirrorWater", "water", true), 37, 90);
+    expectSameAfterRestart(test::symmetricColumn("restartMirrorSoil", "soil", true), 37, 90);
+}
+
 /// The time loop: maxSteps `split`, then `-restart latest` to `total`, against one run to
 /// `total` in another directory: same state, same .pvd, same last .vtp files.
 TEST(Restart, ResumedTimeLoopWritesTheSameSeries) {

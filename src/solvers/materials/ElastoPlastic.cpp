@@ -222,7 +222,12 @@ template <int D> void ElastoPlastic<D>::computeRates(PhaseState<D>& s) {
     }
     {
         ScopedPhase t(s.times, Phase::soilLoop);
-        prepareParticleTerms(s.set);
+        prepareParticleTerms(s.set, stressOverRho2_, artificialStressTerm_);
+        imageStressOverRho2_.resize(s.images.size());
+        imageArtificialStress_.resize(s.images.size());
+        for (std::size_t m = 0; m < s.images.size(); ++m)
+            prepareParticleTerms(*s.images[m].set, imageStressOverRho2_[m],
+                                 imageArtificialStress_[m]);
         withSoilTerms(periodic, av_.active(), av_.active() && av_.walls, artificialStress_.active(),
                       stressDiffusion_.active(), [&](auto per, auto selection) {
                           soilRates<decltype(per)::value, decltype(selection)>(s);
@@ -232,26 +237,28 @@ template <int D> void ElastoPlastic<D>::computeRates(PhaseState<D>& s) {
     constitutiveRates(s);
 }
 
-template <int D> void ElastoPlastic<D>::prepareParticleTerms(const ParticleSet<D>& phase) {
-    const auto& rho = phase.scalar("density");
-    const auto n = static_cast<std::ptrdiff_t>(phase.size());
-    stressOverRho2_.resize(n);
-    artificialStressTerm_.assign(n, Mat::Zero());
+template <int D>
+void ElastoPlastic<D>::prepareParticleTerms(const ParticleSet<D>& set,
+                                            std::vector<Mat>& stressOverRho2,
+                                            std::vector<Mat>& artificialStress) const {
+    const auto& rho = set.scalar("density");
+    const auto n = static_cast<std::ptrdiff_t>(set.size());
+    stressOverRho2.resize(n);
+    artificialStress.assign(n, Mat::Zero());
     const double eps = artificialStress_.epsilon;
-    const auto sigma = stressColumns<D>(phase);
+    const auto sigma = stressColumns<D>(set);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const Mat s = inPlane<D>(loadTensor<D>(sigma, i));
         const double inv = 1.0 / (rho[i] * rho[i]);
-        stressOverRho2_[i] = s * inv;
+        stressOverRho2[i] = s * inv;
         if (!artificialStress_.active()) continue;
         // Gray, Monaghan & Swift (2001): -epsilon sigma'/rho^2 on each tensile principal stress.
         Eigen::SelfAdjointEigenSolver<Mat> eig(s);
         Vec<D> r = Vec<D>::Zero();
         for (int d = 0; d < D; ++d)
             if (eig.eigenvalues()[d] > 0) r[d] = -eps * eig.eigenvalues()[d] * inv;
-        artificialStressTerm_[i] =
-            eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
+        artificialStress[i] = eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
     }
 }
 
@@ -262,18 +269,30 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
     const auto& x = set.position();
     const auto& v = set.vector("velocity");
     auto& vMirror = set.vector("mirrorVelocity");
-    const auto& sx = s.set.position();
-    const auto& sv = s.set.vector("velocity");
-    const auto& srho = s.set.scalar("density");
-    const double* sphi = poreFluidDensity_ > 0 ? s.set.scalar(kVolumeFraction).data() : nullptr;
+    // The soil and its images (a mirror), which the wall meets beyond the plane.
+    struct Source {
+        const Vec<D>*x, *v;
+        const double *rho, *phi;
+        std::array<const double*, 6> sigma;
+        const NeighbourList* list;
+    };
+    auto source = [&](const ParticleSet<D>& from, const NeighbourList& list) {
+        return Source{from.position().data(),
+                      from.vector("velocity").data(),
+                      from.scalar("density").data(),
+                      poreFluidDensity_ > 0 ? from.scalar(kVolumeFraction).data() : nullptr,
+                      stressColumns<D>(from),
+                      &list};
+    };
+    std::vector<Source> sources{source(s.set, s.lists(s.firstWall + w, s.self))};
+    for (const auto& img : s.images)
+        sources.push_back(source(*img.set, s.lists(s.firstWall + w, img.list)));
     const double rhoF = poreFluidDensity_;
-    const auto comp = stressColumns<D>(std::as_const(s.set));
     const auto wcomp = stressColumns<D>(set);
     auto& out = wallStressOverRho2_[w];
     const bool noSlip = s.wallInteraction[w].noSlip;
     const double R2 = kernel().radius2(), rhoW2 = rho0_ * rho0_;
     const Vec<D> g = scene_.gravity;
-    const NeighbourList& list = s.lists(s.firstWall + w, s.self);
     const PeriodicImage<D, PER> image(*scene_.grid);
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     out.resize(n);
@@ -283,22 +302,25 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
         Tensor3 sigma = Tensor3::Zero();
         Vec<D> vsum = Vec<D>::Zero(), towardsSoil = Vec<D>::Zero();
         const Vec<D> xi = x[i];
-        const std::uint32_t* js = list.begin(i);
-        const std::size_t count = list.size(i);
-        for (std::size_t t = 0; t < count; ++t) {
-            // Entries in the skin, beyond the support, add exactly zero (no branch per pair).
-            const std::uint32_t j = js[t];
-            const Vec<D> dxv = image(xi, sx[j]);
-            const double r2 = dxv.squaredNorm(), in = r2 < R2 ? 1.0 : 0.0;
-            double wk, F;
-            kernel().eval(r2 < R2 ? r2 : 0.0, wk, F);
-            wk *= in;
-            wsum += wk;
-            sigma += wk * loadTensor<D>(comp, j);
-            // Immersed: the submerged weight (the buoyancy carries phi_s rho~_w g).
-            weight += wk * (sphi ? srho[j] - sphi[j] * rhoF : srho[j]) * g.dot(dxv);
-            vsum += wk * sv[j];
-            towardsSoil -= wk * dxv;
+        for (const Source& src : sources) {
+            const std::uint32_t* js = src.list->begin(i);
+            const std::size_t count = src.list->size(i);
+            for (std::size_t t = 0; t < count; ++t) {
+                // Entries in the skin, beyond the support, add exactly zero (no branch per pair).
+                const std::uint32_t j = js[t];
+                const Vec<D> dxv = image(xi, src.x[j]);
+                const double r2 = dxv.squaredNorm(), in = r2 < R2 ? 1.0 : 0.0;
+                double wk, F;
+                kernel().eval(r2 < R2 ? r2 : 0.0, wk, F);
+                wk *= in;
+                wsum += wk;
+                sigma += wk * loadTensor<D>(src.sigma, j);
+                // Immersed: the submerged weight (the buoyancy carries phi_s rho~_w g).
+                const double rhoj = src.phi ? src.rho[j] - src.phi[j] * rhoF : src.rho[j];
+                weight += wk * rhoj * g.dot(dxv);
+                vsum += wk * src.v[j];
+                towardsSoil -= wk * dxv;
+            }
         }
         Tensor3 t = Tensor3::Zero();
         Vec<D> u = Vec<D>::Zero(), normal = Vec<D>::Zero();
@@ -361,6 +383,14 @@ void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
     stressDiffusionRate_.assign(diffuse ? x.size() : 0, Tensor3::Zero());
     const Vec<D> g = scene_.gravity;
     const double damp = damping(s.time) ? dampingCoefficient_ : 0.0;
+    std::vector<SoilNeighbours<D>> images;
+    for (std::size_t m = 0; m < s.images.size(); ++m) {
+        const ParticleSet<D>& img = *s.images[m].set;
+        images.push_back({img.position().data(), img.vector("velocity").data(),
+                          img.scalar("mass").data(), img.scalar("density").data(),
+                          imageStressOverRho2_[m].data(), imageArtificialStress_[m].data(),
+                          stressColumns<D>(img), L::count});
+    }
     std::vector<WallNeighbours<D>> walls;
     for (std::size_t w = 0; w < s.walls.size(); ++w) {
         const auto& set = s.walls[w];
@@ -380,6 +410,11 @@ void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
         SoilAccumulator<D> sums;
         soilNeighbours<D, PER, typename Selection::Own>(pi, soil, own.begin(i), own.size(i), k,
                                                         sums);
+        for (std::size_t m = 0; m < images.size(); ++m) {
+            const NeighbourList& list = s.lists(s.self, s.images[m].list);
+            soilNeighbours<D, PER, typename Selection::Own>(pi, images[m], list.begin(i),
+                                                            list.size(i), k, sums);
+        }
         for (std::size_t w = 0; w < walls.size(); ++w) {
             const NeighbourList& list = s.lists(s.self, s.firstWall + w);
             soilNeighbours<D, PER, typename Selection::Walls>(pi, walls[w], list.begin(i),

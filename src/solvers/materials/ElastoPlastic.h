@@ -85,7 +85,10 @@ private:
                        std::size_t last);
     void addGeostaticStress(ParticleSet<D>& phase, const Dictionary& geostatic, std::size_t first,
                             std::size_t last);
-    void prepareParticleTerms(const ParticleSet<D>& phase);
+    /// sigma / rho^2 and the artificial stress of every particle of `set` (the phase or an
+    /// image set of it).
+    void prepareParticleTerms(const ParticleSet<D>& set, std::vector<Mat>& stressOverRho2,
+                              std::vector<Mat>& artificialStress) const;
     template <bool PER> void wallStress(PhaseState<D>& s, std::size_t w);
     template <bool PER, class Selection> void soilRates(PhaseState<D>& s);
     void constitutiveRates(PhaseState<D>& s);
@@ -108,6 +111,8 @@ private:
     std::vector<Mat> stressOverRho2_, artificialStressTerm_, velocityGradient_;
     std::vector<Tensor3> stressDiffusionRate_;
     std::vector<std::vector<Mat>> wallStressOverRho2_;
+    /// The image sets' (mirrors) sigma / rho^2 and artificial stress.
+    std::vector<std::vector<Mat>> imageStressOverRho2_, imageArtificialStress_;
     std::vector<double> maxMu_;
 };
 

@@ -156,6 +156,9 @@ template <int D> void WeaklyCompressible<D>::computeRates(PhaseState<D>& s) {
         ScopedPhase t(s.times, Phase::neighbours);
         using Own = typename decltype(selection)::Own;
         copyPairFields(s.set, nullptr, Own::reads | WallTerms::reads, fluidPair_);
+        imagePair_.resize(s.images.size());
+        for (std::size_t m = 0; m < s.images.size(); ++m)
+            copyPairFields(*s.images[m].set, nullptr, Own::reads | WallTerms::reads, imagePair_[m]);
     });
     {
         ScopedPhase t(s.times, Phase::wallLoop);
@@ -280,6 +283,10 @@ void WeaklyCompressible<D>::particleRates(const PhaseState<D>& s, std::size_t i,
         const auto& own = s.lists(s.self, s.self);
         using Own = typename Selection::Own;
         waterNeighbours<D, PER, Own>(pi, fluidPair_, own.begin(i), own.size(i), k, sums);
+        for (std::size_t m = 0; m < s.images.size(); ++m) {
+            const auto& list = s.lists(s.self, s.images[m].list);
+            waterNeighbours<D, PER, Own>(pi, imagePair_[m], list.begin(i), list.size(i), k, sums);
+        }
         for (std::size_t w = 0; w < s.walls.size(); ++w)
             dispatch2(av_.walls, s.wallInteraction[w].noSlip, [&](auto avw, auto lamw) {
                 using Walls =
@@ -309,12 +316,16 @@ template <int D> void WeaklyCompressible<D>::wallRates(PhaseState<D>& s, std::si
         PairParticle<D> pi;
         for (int d = 0; d < D; ++d) pi.x[d] = x[i][d], pi.v[d] = static_cast<float>(v[i][d]);
         FluidSums<D> sums;
-        const auto* js = list.begin(i);
-        const std::size_t m = list.size(i);
-        if (k.periodic)
-            waterNeighbours<D, true, WallTerms>(pi, fluidPair_, js, m, k, sums);
-        else
-            waterNeighbours<D, false, WallTerms>(pi, fluidPair_, js, m, k, sums);
+        // The water and its images (a mirror), which the wall meets beyond the plane.
+        auto add = [&](const PairFields<D>& pair, const NeighbourList& l) {
+            if (k.periodic)
+                waterNeighbours<D, true, WallTerms>(pi, pair, l.begin(i), l.size(i), k, sums);
+            else
+                waterNeighbours<D, false, WallTerms>(pi, pair, l.begin(i), l.size(i), k, sums);
+        };
+        add(fluidPair_, list);
+        for (std::size_t m = 0; m < s.images.size(); ++m)
+            add(imagePair_[m], s.lists(s.firstWall + w, s.images[m].list));
         drho[i] = sums.drho;
         // No-slip wall velocity of Adami, Hu & Adams (2012): the wall value mirrors the
         // Shepard-averaged fluid velocity about the wall's own, so v = v_wall at the interface.

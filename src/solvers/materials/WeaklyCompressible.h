@@ -63,7 +63,8 @@ private:
     std::vector<double> maxMu_; ///< per particle: max |h v.x/(r^2+eta^2)|, for the CFL
     PairFields<D> fluidPair_;   ///< the pair loops' copies, refreshed at every rate evaluation
     std::vector<PairFields<D>> wallPair_;
-    std::vector<double> intrinsic_; ///< rho / phi_l of a mixture's set, for its EOS
+    std::vector<PairFields<D>> imagePair_; ///< of the phase's image sets (mirrors)
+    std::vector<double> intrinsic_;        ///< rho / phi_l of a mixture's set, for its EOS
 };
 
 } // namespace tfsph

@@ -1,0 +1,158 @@
+// The mirror condition (a symmetry plane with image particles made at run time): a column that is
+// symmetric about x = 0 (test::symmetricColumn) run whole, and its right half run against a
+// mirror at x = 0. The images carry their parents' fields (vectors reflected, the soil's stress
+// mirrored), so the half scene sums what the whole one sums, in another order.
+// Reference: the whole scene's right half. Metric: the largest distance between a particle of
+// the half run and the same particle (same start) of the whole run. Tolerance: round-off early
+// on (1e-12 m after 200 steps); later, where a plastic flow amplifies round-off, three times the
+// whole run's own departure from symmetry. A missing, stale or wrongly mirrored image moves the
+// particles by a fair part of dx within tens of steps: the half column without a mirror is the
+// control that the metric sees it.
+
+#include "boundaries/ImageCopy.h"
+#include "io/Case.h"
+#include "solvers/Scene.h"
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+using namespace tfsph;
+
+namespace {
+
+using Lattice = std::pair<long, long>; ///< a start position in half spacings
+
+/// Positions by start position after `steps` steps of at most 2.5e-4 s.
+std::map<Lattice, Vec<2>> run(const std::string& dir, int steps) {
+    Case c(dir);
+    Scene<2> s(c);
+    std::map<Index, Lattice> start;
+    const auto& x0 = s.phase().position();
+    for (std::size_t i = 0; i < x0.size(); ++i)
+        start[s.phase().id()[i]] = {std::lround(x0[i][0] / 0.005), std::lround(x0[i][1] / 0.005)};
+    for (int k = 0; k < steps; ++k) s.advance(2.5e-4);
+    std::map<Lattice, Vec<2>> out;
+    const auto& x = s.phase().position();
+    for (std::size_t i = 0; i < x.size(); ++i) out[start.at(s.phase().id()[i])] = x[i];
+    return out;
+}
+
+struct Agreement {
+    double largest = 0.0;   ///< the largest distance between a particle in both runs [m]
+    double asymmetry = 0.0; ///< the whole run's own: a particle against its mirror partner [m]
+    double front = 0.0;     ///< the whole run's largest x [m]
+    std::size_t matched = 0;
+};
+
+Agreement compare(const std::string& phase, int steps, const std::string& mirror) {
+    const auto whole = run(test::symmetricColumn("mirrorWhole" + phase, phase, false), steps);
+    const auto half = run(test::symmetricColumn("mirrorHalf" + phase, phase, true, mirror), steps);
+    Agreement a;
+    for (const auto& [key, x] : half) {
+        a.largest = std::max(a.largest, (x - whole.at(key)).norm());
+        ++a.matched;
+    }
+    for (const auto& [key, y] : whole) {
+        const Vec<2>& partner = whole.at({-key.first, key.second});
+        a.asymmetry = std::max(a.asymmetry, std::hypot(y[0] + partner[0], y[1] - partner[1]));
+        a.front = std::max(a.front, y[0]);
+    }
+    return a;
+}
+
+const std::string kMirror = "{type: mirror, point: [0, 0], normal: [1, 0]}";
+
+} // namespace
+
+TEST(Mirror, HalfDamBreakFollowsTheWholeOne) {
+    // 0.15 s of the collapse: the surge has run 0.09 m from the column.
+    const Agreement a = compare("water", 600, kMirror);
+    EXPECT_EQ(a.matched, 200u);
+    EXPECT_GT(a.front, 0.18);
+    EXPECT_LT(a.largest, 1e-6);
+    EXPECT_LT(a.largest, 3.0 * a.asymmetry + 1e-12);
+}
+
+TEST(Mirror, HalfSoilCollapseFollowsTheWholeOneToRoundOff) {
+    const Agreement a = compare("soil", 200, kMirror);
+    EXPECT_EQ(a.matched, 200u);
+    EXPECT_LT(a.largest, 1e-12);
+}
+
+TEST(Mirror, HalfSoilCollapseStaysWithinTheWholeOnesOwnAsymmetry) {
+    // 0.09 s: the toe has run 0.04 m; the plastic flow has grown round-off to 1e-5 m.
+    const Agreement a = compare("soil", 1200, kMirror);
+    EXPECT_GT(a.front, 0.14);
+    EXPECT_LT(a.largest, 3.0 * a.asymmetry + 1e-12);
+    EXPECT_LT(a.largest, 1e-3);
+}
+
+TEST(Mirror, WithoutTheMirrorTheHalfColumnDeparts) {
+    const Agreement a = compare("water", 100, "");
+    EXPECT_GT(a.largest, 1e-3) << "the metric must see a missing mirror";
+}
+
+TEST(Mirror, ImagesReflectVectorsAndMirrorTensors) {
+    ParticleSet<3> set("soil");
+    set.declare({"stress", FieldKind::symmetricTensor, "Pa", true});
+    set.append({Vec<3>(0.3, 0.2, 0.1)}, 7);
+    set.vector("velocity")[0] = Vec<3>(1, 2, 3);
+    const char* names[] = {"stress_xx", "stress_yy", "stress_zz",
+                           "stress_xy", "stress_xz", "stress_yz"};
+    for (int q = 0; q < 6; ++q) set.scalar(names[q])[0] = q + 1.0;
+    set.scalar("stress_xyRate")[0] = 5.0;
+    set.scalar("mass")[0] = 2.0;
+    ImageMap<3> m; // the plane x = 0.1
+    m.R(0, 0) = -1.0;
+    m.b = Vec<3>(0.2, 0, 0);
+    ParticleSet<3> image = imageStructure(set, "image");
+    image.resize(1);
+    ImageCopy<3>(set, image, m).copy(0, 0);
+    EXPECT_EQ(image.id()[0], 7);
+    EXPECT_NEAR((image.position()[0] - Vec<3>(-0.1, 0.2, 0.1)).norm(), 0.0, 1e-15);
+    EXPECT_EQ(image.vector("velocity")[0], Vec<3>(-1, 2, 3));
+    EXPECT_EQ(image.scalar("mass")[0], 2.0);
+    // R sigma R^T with R = diag(-1, 1, 1): the shear components with one x index change sign.
+    const double expected[] = {1, 2, 3, -4, -5, 6};
+    for (int q = 0; q < 6; ++q) EXPECT_EQ(image.scalar(names[q])[0], expected[q]) << names[q];
+    EXPECT_EQ(image.scalar("stress_xyRate")[0], -5.0);
+}
+
+TEST(Mirror, ACrossedParticleIsReflectedBack) {
+    const std::string dir = test::symmetricColumn("mirrorCrossed", "water", true);
+    Case c(dir);
+    Scene<2> s(c);
+    s.phase().position()[0][0] = -0.002;
+    s.phase().vector("velocity")[0] = Vec<2>(-0.5, 0.1);
+    s.advance(1e-6);
+    EXPECT_GT(s.phase().position()[0][0], 0.0);
+    EXPECT_GT(s.phase().vector("velocity")[0][0], 0.0);
+}
+
+TEST(Mirror, TheSceneReportStatesItsPlane) {
+    Case c(test::symmetricColumn("mirrorReport", "water", true));
+    Scene<2> s(c);
+    bool found = false;
+    for (const auto& line : s.describe())
+        found = found || line.find("symmetry: images of the particles across the plane through "
+                                   "(0, 0) with normal (1, 0)") != std::string::npos;
+    EXPECT_TRUE(found);
+}
+
+TEST(Mirror, ImagesOfACoupledPhaseAreRefused) {
+    const std::string dir = test::submergedColumn("mirrorCoupled");
+    test::setKey(dir, "constant/boundaryConditions", "symmetry",
+                 "{type: mirror, point: [0, 0], normal: [1, 0]}");
+    Case c(dir);
+    try {
+        Scene<2> s(c);
+        FAIL() << "a mirror of a coupled phase must be refused";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("are not built yet"), std::string::npos) << e.what();
+    }
+}
