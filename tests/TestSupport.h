@@ -129,26 +129,38 @@ inline std::string soilColumn(const std::string& name, int dimension) {
 }
 
 /// A column (0.2 m wide and high, dx = 0.01 m) of `phase` ("water": damBreak2D's, "soil":
-/// soilColumn's) centred on x = 0 in a tank 0.8 m wide; `half`: only its right half, against a
-/// mirror at x = 0 (`mirror`: the entry of constant/boundaryConditions; "" for none), the floor
-/// continuing 0.08 m beyond the plane.
+/// soilColumn's; "mixture": saturatedColumn2D's soil 0.16 m wide and 0.1 m high under water 0.2 m
+/// deep across the tank) centred on x = 0 in a tank 0.8 m wide; `half`: only its right half,
+/// against a mirror at x = 0 (`mirror`: the entry of constant/boundaryConditions; "" for none),
+/// the floor continuing 0.08 m beyond the plane.
 inline std::string symmetricColumn(const std::string& name, const std::string& phase, bool half,
                                    const std::string& mirror = "{type: mirror, point: [0, 0], "
                                                                "normal: [1, 0]}") {
-    const std::string dir =
-        phase == "water" ? copyTutorial("damBreak2D", name) : soilColumn(name, 2);
-    std::ofstream(dir + "/constant/geometry")
-        << "dimension: 2\nparticleSpacing: 0.01\ndomain: {min: [" << (half ? "-0.1" : "-0.5")
-        << ", -0.1], max: [0.5, 0.5]}\nblocks:\n  - {name: column, phase: " << phase
-        << ", shape: box, min: [" << (half ? "0" : "-0.1") << ", 0], max: [0.1, 0.2]"
-        << (phase == "water" ? ", hydrostatic: true" : "") << "}\nwalls:\n"
-        << "  - {name: floor, shape: box, min: [" << (half ? "-0.08" : "-0.43")
-        << ", -0.03], max: [0.43, 0]}\n"
-        << "  - {name: right, shape: box, min: [0.4, 0], max: [0.43, 0.3]}\n"
-        << (half ? "" : "  - {name: left, shape: box, min: [-0.43, 0], max: [-0.4, 0.3]}\n");
+    const bool mixture = phase == "mixture";
+    const std::string dir = phase == "water" ? copyTutorial("damBreak2D", name)
+                            : mixture        ? copyTutorial("saturatedColumn2D", name)
+                                             : soilColumn(name, 2);
+    std::ofstream geometry(dir + "/constant/geometry");
+    geometry << "dimension: 2\nparticleSpacing: 0.01\ndomain: {min: [" << (half ? "-0.1" : "-0.5")
+             << ", -0.1], max: [0.5, 0.5]}\nblocks:\n";
+    if (mixture)
+        geometry << "  - {name: water, phase: water, shape: box, min: [" << (half ? "0" : "-0.4")
+                 << ", 0], max: [0.4, 0.2], hydrostatic: true}\n"
+                 << "  - {name: bed, phase: soil, shape: box, min: [" << (half ? "0" : "-0.08")
+                 << ", 0], max: [0.08, 0.1], geostatic: {K0: 0.658}}\n";
+    else
+        geometry << "  - {name: column, phase: " << phase << ", shape: box, min: ["
+                 << (half ? "0" : "-0.1") << ", 0], max: [0.1, 0.2]"
+                 << (phase == "water" ? ", hydrostatic: true" : "") << "}\n";
+    geometry << "walls:\n"
+             << "  - {name: floor, shape: box, min: [" << (half ? "-0.08" : "-0.43")
+             << ", -0.03], max: [0.43, 0]}\n"
+             << "  - {name: right, shape: box, min: [0.4, 0], max: [0.43, 0.3]}\n"
+             << (half ? "" : "  - {name: left, shape: box, min: [-0.43, 0], max: [-0.4, 0.3]}\n");
+    const std::string wall = mixture ? "{type: dynamic, noSlip: false}" : "{type: dynamic}";
     std::ofstream(dir + "/constant/boundaryConditions")
-        << "floor: {type: dynamic}\nright: {type: dynamic}\n"
-        << (!half            ? "left: {type: dynamic}\n"
+        << "floor: " << wall << "\nright: " << wall << "\n"
+        << (!half            ? "left: " + wall + "\n"
             : mirror.empty() ? ""
                              : "symmetry: " + mirror + "\n");
     return dir;

@@ -23,6 +23,9 @@ template <int D> struct CoupledState {
     std::size_t fluidSet, solidSet; ///< the phases' sets in `lists` (and their phase indices)
     std::size_t firstWall;          ///< wall set w is set firstWall + w of `lists`
     PhaseTimes& times;
+    /// The phases' image sets (mirrors), with their parents' indices ("imageParent"); the lists
+    /// hold (other phase <- images) and (wall set <- images) for them.
+    std::vector<ImageSource<D>> fluidImages, solidImages;
 };
 
 template <int D> class Interaction {

@@ -72,7 +72,18 @@ template <int D> CoupledState<D> Scene<D>::coupled(std::size_t k) const {
             in.fluid,
             in.solid,
             phases_.size(),
-            times_};
+            times_,
+            imagesOf(in.fluid),
+            imagesOf(in.solid)};
+}
+
+/// The image sets of phase k, with their sets in the lists.
+template <int D> std::vector<ImageSource<D>> Scene<D>::imagesOf(std::size_t k) const {
+    std::vector<ImageSource<D>> out;
+    for (std::size_t m = 0; m < images_.size(); ++m)
+        if (images_[m].phase == k)
+            out.push_back({&images_[m].set, phases_.size() + walls_.size() + m});
+    return out;
 }
 
 /// The interactions start from the materials' initial state, with the neighbour lists built.
@@ -116,10 +127,11 @@ template <int D> void Scene<D>::buildParticles(const Case& c) {
     std::vector<ParticleSet<D>*> images;
     for (std::size_t m = 0; m < images_.size(); ++m) {
         images.push_back(&images_[m].set);
-        // An image set is a source for its own phase and the wall sets acting on it.
+        // An image set is a source for its own phase, the phases an interaction couples to it
+        // and the wall sets acting on it.
         const std::size_t set = phases_.size() + walls_.size() + m, a = images_[m].phase;
         for (std::size_t b = 0; b < phases_.size(); ++b)
-            if (b != a) uncoupled.emplace_back(b, set);
+            if (b != a && !coupledPhases(a, b)) uncoupled.emplace_back(b, set);
         for (std::size_t w = 0; w < walls_.size(); ++w)
             if (!wallInteraction_[w].actsOn[a]) uncoupled.emplace_back(phases_.size() + w, set);
     }
@@ -132,20 +144,44 @@ template <int D> void Scene<D>::buildParticles(const Case& c) {
     startInteractions();
 }
 
+/// Whether an interaction couples phases a and b.
+template <int D> bool Scene<D>::coupledPhases(std::size_t a, std::size_t b) const {
+    for (const auto& in : interactions_)
+        if ((in.fluid == a && in.solid == b) || (in.fluid == b && in.solid == a)) return true;
+    return false;
+}
+
 /// One image set per image condition and phase it acts on (made at every list rebuild).
 template <int D> void Scene<D>::buildImages() {
     for (std::size_t c = 0; c < imageConditions_.size(); ++c)
         for (std::size_t k = 0; k < phases_.size(); ++k) {
             if (!imageActsOn_[c][k]) continue;
             for (const auto& in : interactions_)
-                if (in.fluid == k || in.solid == k)
-                    inputError("constant/boundaryConditions: {}: images of phase '{}', which "
-                               "interaction '{}' couples, are not built yet (a mirror acts on "
-                               "uncoupled phases only); set its `phases` to exclude it",
+                if ((in.fluid == k || in.solid == k) &&
+                    imageActsOn_[c][in.fluid] != imageActsOn_[c][in.solid])
+                    inputError("constant/boundaryConditions: {}: it images phase '{}' but not "
+                               "the phase that interaction '{}' couples to it; a mirror acts on "
+                               "both phases of an interaction or on neither",
                                imageNames_[c], phases_[k].name, in.name);
+            checkNoneBeyond(c, phases_[k].set);
             const std::string name = imageNames_[c] + "." + phases_[k].name;
             images_.push_back({c, k, imageStructure(phases_[k].set, name), {}});
         }
+}
+
+/// At the start no particle lies beyond a mirror's plane (its images stand for that side): the
+/// parents of images for a radius of 0 are those beyond.
+template <int D>
+void Scene<D>::checkNoneBeyond(std::size_t condition, const ParticleSet<D>& phase) const {
+    ImageMap<D> beyond;
+    imageConditions_[condition]->images(phase, 0.0, beyond);
+    if (beyond.parents.empty()) return;
+    const Vec<D>& x = phase.position()[beyond.parents.front()];
+    inputError("constant/boundaryConditions: {}: {} particle(s) of phase '{}' lie beyond its "
+               "plane (the first at ({:.6g})); its images stand for that side: keep the blocks "
+               "on the side its normal points to",
+               imageNames_[condition], beyond.parents.size(), phase.name(),
+               fmt::join(x.data(), x.data() + D, ", "));
 }
 
 /// The images of every image set, remade from the phases (sorted by cell) for lists of `radius`.
@@ -277,10 +313,6 @@ template <int D> std::string fieldList(const ParticleSet<D>& set) {
 } // namespace
 
 template <int D> PhaseState<D> Scene<D>::state(std::size_t k) const {
-    std::vector<ImageSource<D>> images;
-    for (std::size_t m = 0; m < images_.size(); ++m)
-        if (images_[m].phase == k)
-            images.push_back({&images_[m].set, phases_.size() + walls_.size() + m});
     // The materials' stages take the scene's sets by reference; the const stages (time-step
     // limits) only read them.
     auto& self = const_cast<Scene<D>&>(*this);
@@ -293,7 +325,7 @@ template <int D> PhaseState<D> Scene<D>::state(std::size_t k) const {
             times_,
             time_,
             lastDt_,
-            std::move(images)};
+            imagesOf(k)};
 }
 
 template <int D> std::vector<IntegratedSet<D>> Scene<D>::integratedSets() {
@@ -318,6 +350,9 @@ template <int D> void Scene<D>::computeRates() {
         PhaseState<D> s = state(k);
         phases_[k].material->computeRates(s);
     }
+    // The interactions read the images' rates too (the soil's density rate, the water's
+    // pressure gradient), which the materials have just computed at the parents.
+    if (!interactions_.empty()) refreshImages();
     for (std::size_t k = 0; k < interactions_.size(); ++k) {
         CoupledState<D> s = coupled(k);
         interactions_[k].model->addRates(s);
@@ -346,8 +381,10 @@ template <int D> void Scene<D>::stateChanged() {
         for (auto& xi : p.set.position()) grid_.wrap(xi);
         if (checks_.removeEscaped) removed = removeEscaped(p.set, "phase", grid_) > 0 || removed;
     }
-    // The interactions' passes below read the lists of the sets as they now are.
+    // The interactions' passes below read the lists of the sets as they now are, and the
+    // images where the phases now are.
     if (removed) lists_.update();
+    refreshImages();
     checkParticles();
     for (std::size_t k = 0; k < interactions_.size(); ++k) {
         CoupledState<D> s = coupled(k);

@@ -91,6 +91,9 @@ private:
     void checkParticles() const;
     bool boundariesBeforeStep();
     void buildImages();
+    bool coupledPhases(std::size_t a, std::size_t b) const;
+    std::vector<ImageSource<D>> imagesOf(std::size_t k) const;
+    void checkNoneBeyond(std::size_t condition, const ParticleSet<D>& phase) const;
     void remakeImages(double radius);
     void refreshImages();
 

@@ -188,6 +188,13 @@ std::vector<BrokenCase> corpus() {
          },
          {"constant/boundaryConditions:", "symmetry", "falls outside the domain",
           "extend the domain"}},
+        {"mirrorThroughTheWater",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "symmetry",
+                 "{type: mirror, point: [0.03, 0], normal: [1, 0]}");
+         },
+         {"constant/boundaryConditions:", "symmetry", "of phase 'water' lie beyond its plane",
+          "keep the blocks on the side its normal points to"}},
         {"conditionWithoutWallSet",
          [](auto d) { set(d, "constant/boundaryConditions", "outlet", "{type: dynamic}"); },
          {"constant/boundaryConditions:", "'outlet' is no wall set", "wall sets: walls",

@@ -80,6 +80,7 @@ TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsOverflow2D) {
 TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsMirror2D) {
     expectOneChecksum(test::symmetricColumn("determinismMirrorWater", "water", true), 100);
     expectOneChecksum(test::symmetricColumn("determinismMirrorSoil", "soil", true), 100);
+    expectOneChecksum(test::symmetricColumn("determinismMirrorMixture", "mixture", true), 100);
 }
 
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical2D) {

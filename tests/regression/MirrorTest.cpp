@@ -5,7 +5,8 @@
 // Reference: the whole scene's right half. Metric: the largest distance between a particle of
 // the half run and the same particle (same start) of the whole run. Tolerance: round-off early
 // on (1e-12 m after 200 steps); later, where a plastic flow amplifies round-off, three times the
-// whole run's own departure from symmetry. A missing, stale or wrongly mirrored image moves the
+// whole run's own departure from symmetry (ten times in the mixture, where it is 1e-9 m). A
+// missing, stale or wrongly mirrored image moves the
 // particles by a fair part of dx within tens of steps: the half column without a mirror is the
 // control that the metric sees it.
 
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
 
 using namespace tfsph;
@@ -28,17 +30,18 @@ namespace {
 using Lattice = std::pair<long, long>; ///< a start position in half spacings
 
 /// Positions by start position after `steps` steps of at most 2.5e-4 s.
-std::map<Lattice, Vec<2>> run(const std::string& dir, int steps) {
+std::map<Lattice, Vec<2>> run(const std::string& dir, int steps, std::size_t phase) {
     Case c(dir);
     Scene<2> s(c);
     std::map<Index, Lattice> start;
-    const auto& x0 = s.phase().position();
-    for (std::size_t i = 0; i < x0.size(); ++i)
-        start[s.phase().id()[i]] = {std::lround(x0[i][0] / 0.005), std::lround(x0[i][1] / 0.005)};
+    const ParticleSet<2>& set = s.phase(phase);
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        const Vec<2>& x = set.position()[i];
+        start[set.id()[i]] = {std::lround(x[0] / 0.005), std::lround(x[1] / 0.005)};
+    }
     for (int k = 0; k < steps; ++k) s.advance(2.5e-4);
     std::map<Lattice, Vec<2>> out;
-    const auto& x = s.phase().position();
-    for (std::size_t i = 0; i < x.size(); ++i) out[start.at(s.phase().id()[i])] = x[i];
+    for (std::size_t i = 0; i < set.size(); ++i) out[start.at(set.id()[i])] = set.position()[i];
     return out;
 }
 
@@ -49,9 +52,18 @@ struct Agreement {
     std::size_t matched = 0;
 };
 
-Agreement compare(const std::string& phase, int steps, const std::string& mirror) {
-    const auto whole = run(test::symmetricColumn("mirrorWhole" + phase, phase, false), steps);
-    const auto half = run(test::symmetricColumn("mirrorHalf" + phase, phase, true, mirror), steps);
+/// Phase `k` of the whole and the half scene of test::symmetricColumn(`phase`).
+/// `porePressure`: the mixture's form (relative when empty).
+Agreement compare(const std::string& phase, int steps, const std::string& mirror, std::size_t k = 0,
+                  const std::string& porePressure = "") {
+    const std::string wholeDir = test::symmetricColumn("mirrorWhole" + phase, phase, false);
+    const std::string halfDir = test::symmetricColumn("mirrorHalf" + phase, phase, true, mirror);
+    if (!porePressure.empty())
+        for (const auto& dir : {wholeDir, halfDir})
+            test::setKey(dir, "constant/phaseProperties", "interactions.mixture.porePressure",
+                         porePressure);
+    const auto whole = run(wholeDir, steps, k);
+    const auto half = run(halfDir, steps, k);
     Agreement a;
     for (const auto& [key, x] : half) {
         a.largest = std::max(a.largest, (x - whole.at(key)).norm());
@@ -62,6 +74,9 @@ Agreement compare(const std::string& phase, int steps, const std::string& mirror
         a.asymmetry = std::max(a.asymmetry, std::hypot(y[0] + partner[0], y[1] - partner[1]));
         a.front = std::max(a.front, y[0]);
     }
+    std::cout << phase << " phase " << k << ", " << steps << " steps: half against whole "
+              << a.largest << " m, whole against its mirror image " << a.asymmetry << " m, front "
+              << a.front << " m\n";
     return a;
 }
 
@@ -144,15 +159,43 @@ TEST(Mirror, TheSceneReportStatesItsPlane) {
     EXPECT_TRUE(found);
 }
 
-TEST(Mirror, ImagesOfACoupledPhaseAreRefused) {
-    const std::string dir = test::submergedColumn("mirrorCoupled");
-    test::setKey(dir, "constant/boundaryConditions", "symmetry",
-                 "{type: mirror, point: [0, 0], normal: [1, 0]}");
+TEST(Mirror, HalfSubmergedCollapseFollowsTheWholeOne) {
+    // The two-fluid mixture: the soil sees the water's images (buoyancy, drag, Eq. 20), the
+    // water the soil's (Eqs. 23-24, drag), the walls both (their phi_s).
+    const Agreement early = compare("mixture", 100, kMirror, 1);
+    EXPECT_EQ(early.matched, 80u);
+    EXPECT_LT(early.largest, 1e-12);
+    // 0.2 s: round-off grown to 1e-9 m in both runs (a missing image term moves the particles
+    // by 1e-4 m and more).
+    const Agreement late = compare("mixture", 800, kMirror, 1);
+    EXPECT_LT(late.largest, 10.0 * late.asymmetry + 1e-12);
+    EXPECT_LT(late.largest, 1e-6);
+}
+
+TEST(Mirror, HalfSubmergedWaterFollowsTheWholeOne) {
+    const Agreement a = compare("mixture", 800, kMirror, 0);
+    EXPECT_GT(a.front, 0.39);
+    EXPECT_LT(a.largest, 10.0 * a.asymmetry + 1e-12);
+    EXPECT_LT(a.largest, 1e-6);
+}
+
+TEST(Mirror, HalfSubmergedCollapseFollowsTheWholeOneInTheExchangeForm) {
+    // The exchange form reads the water's pressure gradient and N_a at the water's images.
+    const Agreement a = compare("mixture", 100, kMirror, 1, "exchange");
+    EXPECT_LT(a.largest, 1e-12);
+}
+
+TEST(Mirror, ImagingOnePhaseOfAnInteractionIsRefused) {
+    const std::string dir =
+        test::symmetricColumn("mirrorOnePhase", "mixture", true,
+                              "{type: mirror, point: [0, 0], normal: [1, 0], phases: [soil]}");
     Case c(dir);
     try {
         Scene<2> s(c);
-        FAIL() << "a mirror of a coupled phase must be refused";
+        FAIL() << "a mirror of one phase of an interaction must be refused";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("are not built yet"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("acts on both phases of an interaction or on neither"),
+                  std::string::npos)
+            << e.what();
     }
 }

@@ -98,10 +98,11 @@ TEST(Restart, ResumedSceneIsBitwiseIdenticalWhileAnOverflowRemoves) {
 }
 
 // Image particles remade at every list rebuild (a mirror): the images and their lists continue
-// bit for bit, water and soil.
+// bit for bit: water, soil and the mixture.
 TEST(Restart, ResumedSceneIsBitwiseIdenticalWithAMirror) {
     expectSameAfterRestart(test::symmetricColumn("restartMirrorWater", "water", true), 37, 90);
     expectSameAfterRestart(test::symmetricColumn("restartMirrorSoil", "soil", true), 37, 90);
+    expectSameAfterRestart(test::symmetricColumn("restartMirrorMixture", "mixture", true), 37, 90);
 }
 
 /// The time loop: maxSteps `split`, then `-restart latest` to `total`, against one run to

@@ -119,26 +119,34 @@ template <int D> template <class F> void TwoFluidMixture<D>::periodicOrNot(F&& f
         f(std::false_type{});
 }
 
+/// The water, its images (mirrors), then the wall sets standing for water.
 template <int D>
 auto TwoFluidMixture<D>::waterSources(const CoupledState<D>& s) const -> std::vector<WaterSource> {
-    auto source = [&](const ParticleSet<D>& set, const double* cd, std::size_t listSet) {
-        const bool exchange = poreForce_ == PoreForce::exchange && &set == &s.fluid;
-        const Vec<D>* gradP = exchange ? set.vector(kPressureGradient).data() : nullptr;
+    const bool exchange = poreForce_ == PoreForce::exchange;
+    auto source = [&](const ParticleSet<D>& set, const double* cd, const double* normaliser,
+                      std::size_t listSet) {
+        const Vec<D>* gradP = normaliser ? set.vector(kPressureGradient).data() : nullptr;
         return WaterSource{{set.position().data(), set.vector("velocity").data(),
                             set.scalar("mass").data(), set.scalar("density").data(),
-                            set.scalar("pressure").data(), cd, gradP,
-                            exchange ? exchangeNormaliser_.data() : nullptr},
+                            set.scalar("pressure").data(), cd, gradP, normaliser},
                            &s.lists(s.solidSet, listSet)};
     };
-    std::vector<WaterSource> out{source(s.fluid, dragCoefficient_.data(), s.fluidSet)};
+    std::vector<WaterSource> out{source(s.fluid, dragCoefficient_.data(),
+                                        exchange ? exchangeNormaliser_.data() : nullptr,
+                                        s.fluidSet)};
+    for (std::size_t m = 0; m < s.fluidImages.size(); ++m)
+        out.push_back(source(*s.fluidImages[m].set, imageDrag_[m].data(),
+                             exchange ? imageNormaliser_[m].data() : nullptr,
+                             s.fluidImages[m].list));
     for (std::size_t w = 0; w < s.walls.size(); ++w)
         if (mixtureWall(s, w))
-            out.push_back(source(s.walls[w], wallDrag_[w].data(), s.firstWall + w));
+            out.push_back(source(s.walls[w], wallDrag_[w].data(), nullptr, s.firstWall + w));
     return out;
 }
 
 template <int D>
 auto TwoFluidMixture<D>::soilSources(const CoupledState<D>& s) const -> std::vector<SoilSource> {
+    // The soil, its images (mirrors), then the wall sets standing for soil.
     auto source = [&](const ParticleSet<D>& set, const double* phi, const double* rhoRate,
                       std::size_t listSet) {
         return SoilSource{{set.position().data(), set.vector("velocity").data(),
@@ -147,6 +155,11 @@ auto TwoFluidMixture<D>::soilSources(const CoupledState<D>& s) const -> std::vec
     };
     std::vector<SoilSource> out{source(s.solid, soilFraction_.data(),
                                        s.solid.scalar(rateName("density")).data(), s.solidSet)};
+    for (std::size_t m = 0; m < s.solidImages.size(); ++m) {
+        const ParticleSet<D>& img = *s.solidImages[m].set;
+        out.push_back(source(img, imageSoilFraction_[m].data(),
+                             img.scalar(rateName("density")).data(), s.solidImages[m].list));
+    }
     // The walls' density, and with it their volume, follows the water's continuity.
     for (std::size_t w = 0; w < s.walls.size(); ++w)
         if (mixtureWall(s, w))
@@ -163,32 +176,41 @@ void TwoFluidMixture<D>::wallSolidFraction(CoupledState<D>& s, std::size_t w) co
     auto& wall = s.walls[w];
     const auto& x = wall.position();
     auto& out = wall.scalar(kSolidFraction);
-    const auto& sx = s.solid.position();
-    const auto& sm = s.solid.scalar("mass");
-    const auto& srho = s.solid.scalar("density");
-    const auto& sphi = soilFraction_;
-    const auto& fx = s.fluid.position();
-    const auto& fm = s.fluid.scalar("mass");
-    const auto& frho = s.fluid.scalar("density");
-    const NeighbourList& soil = s.lists(s.firstWall + w, s.solidSet);
-    const NeighbourList& water = s.lists(s.firstWall + w, s.fluidSet);
+    // Each phase and its images (mirrors): positions, masses, densities, phi_s (soil), list.
+    struct Source {
+        const Vec<D>* x;
+        const double *m, *rho, *phi;
+        const NeighbourList* list;
+    };
+    auto source = [&](const ParticleSet<D>& set, const double* phi, std::size_t listSet) {
+        return Source{set.position().data(), set.scalar("mass").data(),
+                      set.scalar("density").data(), phi, &s.lists(s.firstWall + w, listSet)};
+    };
+    std::vector<Source> soil{source(s.solid, soilFraction_.data(), s.solidSet)};
+    for (std::size_t m = 0; m < s.solidImages.size(); ++m)
+        soil.push_back(
+            source(*s.solidImages[m].set, imageSoilFraction_[m].data(), s.solidImages[m].list));
+    std::vector<Source> water{source(s.fluid, nullptr, s.fluidSet)};
+    for (const auto& img : s.fluidImages) water.push_back(source(*img.set, nullptr, img.list));
     const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
     using G = MixtureGeometry<D, PER>;
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < n; ++k) {
         double solidVolume = 0.0, soilVolume = 0.0, waterVolume = 0.0;
-        for (std::size_t t = 0; t < soil.size(k); ++t) {
-            const std::uint32_t j = soil.begin(k)[t];
-            const auto g = G::soilFirst(sx[j], x[k], c);
-            soilVolume += sm[j] / srho[j] * g.w;
-            solidVolume += sm[j] / srho[j] * sphi[j] * g.w;
-        }
-        for (std::size_t t = 0; t < water.size(k); ++t) {
-            const std::uint32_t a = water.begin(k)[t];
-            const auto g = G::soilFirst(x[k], fx[a], c);
-            waterVolume += fm[a] / frho[a] * g.w;
-        }
+        for (const Source& src : soil)
+            for (std::size_t t = 0; t < src.list->size(k); ++t) {
+                const std::uint32_t j = src.list->begin(k)[t];
+                const auto g = G::soilFirst(src.x[j], x[k], c);
+                soilVolume += src.m[j] / src.rho[j] * g.w;
+                solidVolume += src.m[j] / src.rho[j] * src.phi[j] * g.w;
+            }
+        for (const Source& src : water)
+            for (std::size_t t = 0; t < src.list->size(k); ++t) {
+                const std::uint32_t a = src.list->begin(k)[t];
+                const auto g = G::soilFirst(x[k], src.x[a], c);
+                waterVolume += src.m[a] / src.rho[a] * g.w;
+            }
         const double volume = std::max(soilVolume, waterVolume);
         out[k] = volume > 0 ? solidVolume / volume : 0.0;
     }
@@ -236,10 +258,16 @@ template <int D> void TwoFluidMixture<D>::updateLiquidFraction(CoupledState<D>& 
 
 /// phi_s = rho_i / rho~_s at each soil particle: its solid volume m_i / rho~_s is that of its
 /// grains, which are not compressed, so the soil's partial density alone sets it.
-template <int D> void TwoFluidMixture<D>::updateSoilFraction(const ParticleSet<D>& solid) const {
-    const auto& rho = solid.scalar("density");
-    soilFraction_.resize(rho.size());
-    for (std::size_t i = 0; i < rho.size(); ++i) soilFraction_[i] = rho[i] / grainDensity_;
+template <int D> void TwoFluidMixture<D>::updateSoilFraction(const CoupledState<D>& s) const {
+    auto fraction = [&](const ParticleSet<D>& set, std::vector<double>& out) {
+        const auto& rho = set.scalar("density");
+        out.resize(rho.size());
+        for (std::size_t i = 0; i < rho.size(); ++i) out[i] = rho[i] / grainDensity_;
+    };
+    fraction(s.solid, soilFraction_);
+    imageSoilFraction_.resize(s.solidImages.size());
+    for (std::size_t m = 0; m < s.solidImages.size(); ++m)
+        fraction(*s.solidImages[m].set, imageSoilFraction_[m]);
 }
 
 /// phi_s at the walls, then phi_l by Eq. 23 at the water and 1 - phi_s at the walls; the
@@ -284,12 +312,12 @@ template <int D> void TwoFluidMixture<D>::start(CoupledState<D>& s) {
 
 template <int D> void TwoFluidMixture<D>::beforeStep(CoupledState<D>& s, long step) {
     if (reinitialiseEvery_ == 0 || step == 0 || step % reinitialiseEvery_ != 0) return;
-    updateSoilFraction(s.solid);
+    updateSoilFraction(s);
     updateLiquidFraction(s);
 }
 
 template <int D> void TwoFluidMixture<D>::stateChanged(CoupledState<D>& s) {
-    updateSoilFraction(s.solid);
+    updateSoilFraction(s);
     periodicOrNot([&](auto per) {
         for (std::size_t w = 0; w < s.walls.size(); ++w)
             if (mixtureWall(s, w)) wallSolidFraction<decltype(per)::value>(s, w);
@@ -334,19 +362,30 @@ template <int D>
 template <bool PER>
 void TwoFluidMixture<D>::exchangeNormaliser(const CoupledState<D>& s) {
     exchangeNormaliser_.assign(s.fluid.size(), 1.0);
-    if (!normalised_) return;
-    atWaterPositions<PER, TermList<term::SoilVolumeSummation>>(
-        s, [&](std::ptrdiff_t a, const MixtureSums<D>& sums) {
-            exchangeNormaliser_[a] = 1.0 / std::max(sums.soilVolume, normalisation_.reference);
-        });
+    if (normalised_)
+        atWaterPositions<PER, TermList<term::SoilVolumeSummation>>(
+            s, [&](std::ptrdiff_t a, const MixtureSums<D>& sums) {
+                exchangeNormaliser_[a] = 1.0 / std::max(sums.soilVolume, normalisation_.reference);
+            });
+    // An image's N_a is its parent's (the sums at the two are mirror images).
+    imageNormaliser_.resize(s.fluidImages.size());
+    for (std::size_t m = 0; m < s.fluidImages.size(); ++m) {
+        const auto& parent = s.fluidImages[m].set->scalar("imageParent");
+        imageNormaliser_[m].resize(parent.size());
+        for (std::size_t k = 0; k < parent.size(); ++k)
+            imageNormaliser_[m][k] = exchangeNormaliser_[static_cast<std::size_t>(parent[k])];
+    }
 }
 
 template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {
     ScopedPhase t(s.times, Phase::mixtureLoop);
-    updateSoilFraction(s.solid);
+    updateSoilFraction(s);
     dragCoefficients(s.fluid, dragCoefficient_);
     wallDrag_.resize(s.walls.size());
     for (std::size_t w = 0; w < s.walls.size(); ++w) dragCoefficients(s.walls[w], wallDrag_[w]);
+    imageDrag_.resize(s.fluidImages.size());
+    for (std::size_t m = 0; m < s.fluidImages.size(); ++m)
+        dragCoefficients(*s.fluidImages[m].set, imageDrag_[m]);
     const bool exchange = poreForce_ == PoreForce::exchange;
     periodicOrNot([&](auto per) {
         constexpr bool PER = decltype(per)::value;
@@ -420,17 +459,19 @@ void TwoFluidMixture<D>::solidRates(CoupledState<D>& s) {
     const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
     const bool relative = poreForce_ == PoreForce::relative;
     using Select = MixtureSelection<EX, false>;
+    const std::size_t waterSets = 1 + s.fluidImages.size();
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     solidRelaxation_.resize(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const MixtureSoil<D> soil{x[i], v[i], m[i] / rho[i], relative ? pp[i] : 0.0, phi[i]};
         MixtureSums<D> sums;
-        // sources[0] is the water phase, the others walls standing for water.
-        const auto& water = sources[0];
-        mixtureNeighbours<D, PER, typename Select::SoilFromWater>(
-            soil, water.fields, water.list->begin(i), water.list->size(i), c, sums);
-        for (std::size_t k = 1; k < sources.size(); ++k)
+        // The water phase and its images first, then the walls standing for water.
+        for (std::size_t k = 0; k < waterSets; ++k)
+            mixtureNeighbours<D, PER, typename Select::SoilFromWater>(
+                soil, sources[k].fields, sources[k].list->begin(i), sources[k].list->size(i), c,
+                sums);
+        for (std::size_t k = waterSets; k < sources.size(); ++k)
             mixtureNeighbours<D, PER, typename Select::SoilFromWalls>(
                 soil, sources[k].fields, sources[k].list->begin(i), sources[k].list->size(i), c,
                 sums);

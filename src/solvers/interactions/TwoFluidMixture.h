@@ -72,7 +72,7 @@ private:
     void atWaterPositions(const CoupledState<D>& s, Out&& out) const;
     template <bool PER, bool NORM> void liquidFraction(const CoupledState<D>& s, double* out) const;
     void updateLiquidFraction(CoupledState<D>& s) const;
-    void updateSoilFraction(const ParticleSet<D>& solid) const;
+    void updateSoilFraction(const CoupledState<D>& s) const;
     template <bool PER> void porePressure(CoupledState<D>& s) const;
     template <bool PER> void exchangeNormaliser(const CoupledState<D>& s);
     void dragCoefficients(const ParticleSet<D>& set, std::vector<double>& out) const;
@@ -100,7 +100,10 @@ private:
     std::vector<std::vector<double>> wallDrag_;
     mutable std::vector<double> intrinsicDensity_;
     mutable std::vector<double> soilFraction_; ///< phi_s = rho / rho~_s at the soil particles
-    double grainDensity_ = 0.0;                ///< rho~_s = rho0 / phi0 of the soil
+    /// At the image particles (mirrors): the soil's phi_s, the water's C_d and 1 / N_a.
+    mutable std::vector<std::vector<double>> imageSoilFraction_;
+    std::vector<std::vector<double>> imageDrag_, imageNormaliser_;
+    double grainDensity_ = 0.0; ///< rho~_s = rho0 / phi0 of the soil
 };
 
 } // namespace tfsph
