@@ -166,6 +166,32 @@ inline std::string symmetricColumn(const std::string& name, const std::string& p
     return dir;
 }
 
+/// A jet (dx = 0.005 m): a nozzle buffer 8 particles wide and 4 rows long above a pool (0.3 m
+/// wide, 0.09 m deep) shoots water down at 1 m/s (`speed`: the inlet's speed keys) from its exit
+/// at y = 0.2 m; the pool spills over a weir 0.1 m high at its right (its left wall is 0.25 m
+/// high), and an overflow removes
+/// what passes x = 0.33 m.
+inline std::string jetIntoPool(const std::string& name, const std::string& speed = "speed: 1") {
+    std::string dir = copyTutorial("damBreak2D", name);
+    std::ofstream(dir + "/constant/geometry")
+        << "dimension: 2\nparticleSpacing: 0.005\n"
+           "domain: {min: [-0.03, -0.03], max: [0.4, 0.3]}\n"
+           "blocks:\n  - {name: pool, phase: water, shape: box, min: [0, 0], max: [0.3, 0.09], "
+           "hydrostatic: true}\n"
+           "walls:\n"
+           "  - {name: tank, shape: tank, min: [0, 0], max: [0.3, 0.1], open: [yMax]}\n"
+           "  - {name: back, shape: box, min: [-0.015, 0.1], max: [0, 0.25]}\n"
+           "  - {name: nozzle, shape: box, min: [0.13, 0.2], max: [0.17, 0.22]}\n"
+           "  - {name: outlet, shape: box, min: [0.34, -0.03], max: [0.355, 0]}\n";
+    std::ofstream(dir + "/constant/boundaryConditions")
+        << "tank: {type: dynamic}\nback: {type: dynamic}\n"
+           "nozzle: {type: inlet, phase: water, "
+        << speed
+        << ", exit: {point: [0.15, 0.2], normal: [0, -1]}}\n"
+           "outlet: {type: overflow, removeBeyond: [{point: [0.33, 0], normal: [1, 0]}]}\n";
+    return dir;
+}
+
 /// Writes `text` to caseDir/file, creating directories.
 inline void writeFile(const std::string& caseDir, const std::string& file,
                       const std::string& text) {

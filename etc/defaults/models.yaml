@@ -50,6 +50,7 @@ artificialStress:
 boundaryCondition:
   dynamic: {clampDensity: true, noSlip: true}
   overflow: {clampDensity: true, noSlip: true}   # removeBeyond: [{point, normal}] required
+  inlet: {clampDensity: true, noSlip: true}   # phase, exit: {point, normal}, speed [m/s] or speedTable: {time, speed} required
   mirror: {}                 # point, normal [m] required (no entry in constant/geometry)
 shape:
   box: {}                    # min, max [m] required

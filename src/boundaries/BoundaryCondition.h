@@ -63,12 +63,19 @@ public:
     virtual void configure(int /*dimension*/) {}
     /// Fields the condition adds to its wall set, besides those the materials declare.
     virtual std::vector<FieldSpec> wallFields() const { return {}; }
+    /// Once, when the scene is built (at t = 0, before any output): checks the condition's keys
+    /// against the phases and its wall set, and takes what it needs of them.
+    virtual void start(BoundaryStep<2>&) {}
+    virtual void start(BoundaryStep<3>&) {}
     /// Before every step: particles inserted into or removed from the phases (ParticleSet
     /// append, remove). True when a set changed size (the scene then rebuilds its lists). An
     /// inserted particle needs every field of its set set by the condition (the integrator's
     /// copies such as velocityPrevious included): copy them from the particle it stands for.
     virtual bool beforeStep(BoundaryStep<2>&) { return false; }
     virtual bool beforeStep(BoundaryStep<3>&) { return false; }
+    /// Whether the condition moves its wall particles in beforeStep (an inlet's buffer): the
+    /// neighbour lists then watch them like the phases'.
+    virtual bool movesWallParticles() const { return false; }
     /// Whether the condition stands for image particles of the phases rather than wall
     /// particles of its own (it then has no entry in constant/geometry).
     virtual bool makesImages() const { return false; }

@@ -38,6 +38,8 @@ void NeighbourLists<D>::attach(const Grid<D>& grid, double support,
     sets_.insert(sets_.end(), fixed.begin(), fixed.end());
     sets_.insert(sets_.end(), images.begin(), images.end());
     remake_ = std::move(remake);
+    watched_.clear();
+    for (std::size_t a = 0; a < moving_; ++a) watched_.push_back(a);
     cells_.assign(sets_.size(), CellList<D>());
     lists_.assign(sets_.size() * sets_.size(), NeighbourList());
     uncoupled_.assign(sets_.size() * sets_.size(), 0);
@@ -50,14 +52,14 @@ void NeighbourLists<D>::attach(const Grid<D>& grid, double support,
 }
 
 template <int D> bool NeighbourLists<D>::stale() const {
-    if (xAtBuild_.size() != moving_) return true;
+    if (xAtBuild_.size() != watched_.size()) return true;
     for (std::size_t a = 0; a < sets_.size(); ++a)
         for (std::size_t b = 0; b < sets_.size(); ++b)
             if (kept(a, b) && (*this)(a, b).queries() != sets_[a]->size()) return true;
     double moved2 = 0.0;
-    for (std::size_t a = 0; a < moving_; ++a) {
-        const auto& x = sets_[a]->position();
-        const auto& x0 = xAtBuild_[a];
+    for (std::size_t q = 0; q < watched_.size(); ++q) {
+        const auto& x = sets_[watched_[q]]->position();
+        const auto& x0 = xAtBuild_[q];
         if (x0.size() != x.size()) return true;
         const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static) reduction(max : moved2)
@@ -81,8 +83,8 @@ template <int D> void NeighbourLists<D>::build() {
     for (std::size_t k = 0; k < moving_; ++k) cells_[k].build(*grid_, *sets_[k]);
     if (remake_) remake_(radius);
     for (std::size_t k = moving_; k < sets_.size(); ++k) cells_[k].build(*grid_, *sets_[k]);
-    xAtBuild_.resize(moving_);
-    for (std::size_t a = 0; a < moving_; ++a) xAtBuild_[a] = sets_[a]->position();
+    xAtBuild_.resize(watched_.size());
+    for (std::size_t q = 0; q < watched_.size(); ++q) xAtBuild_[q] = sets_[watched_[q]]->position();
     for (std::size_t a = 0; a < sets_.size(); ++a) {
         const auto& xa = sets_[a]->position();
         auto at = [&](std::size_t i) -> const Vec<D>& { return xa[i]; };
@@ -107,15 +109,15 @@ template <int D> std::size_t NeighbourLists<D>::bytes() const {
 
 template <int D>
 void NeighbourLists<D>::save(CheckpointWriter& out, const std::string& prefix) const {
-    const bool built = xAtBuild_.size() == moving_;
+    const bool built = xAtBuild_.size() == watched_.size();
     out.integer(prefix + ".built", built ? 1 : 0);
     out.integer(prefix + ".builds", builds_);
     if (!built) return;
-    for (std::size_t a = 0; a < moving_; ++a) {
+    for (std::size_t q = 0; q < watched_.size(); ++q) {
         std::vector<double> flat;
-        flat.reserve(D * xAtBuild_[a].size());
-        for (const auto& x : xAtBuild_[a]) flat.insert(flat.end(), x.data(), x.data() + D);
-        out.array(fmt::format("{}.positionsAtBuild{}", prefix, a), flat);
+        flat.reserve(D * xAtBuild_[q].size());
+        for (const auto& x : xAtBuild_[q]) flat.insert(flat.end(), x.data(), x.data() + D);
+        out.array(fmt::format("{}.positionsAtBuild{}", prefix, watched_[q]), flat);
     }
     for (std::size_t a = 0; a < sets_.size(); ++a)
         for (std::size_t b = 0; b < sets_.size(); ++b)
@@ -127,12 +129,13 @@ template <int D> void NeighbourLists<D>::load(CheckpointReader& in, const std::s
     builds_ = in.integer(prefix + ".builds");
     invalidate();
     if (!built) return;
-    xAtBuild_.resize(moving_);
-    for (std::size_t a = 0; a < moving_; ++a) {
-        const auto flat = in.array<double>(fmt::format("{}.positionsAtBuild{}", prefix, a));
-        xAtBuild_[a].resize(flat.size() / D);
-        for (std::size_t i = 0; i < xAtBuild_[a].size(); ++i)
-            for (int d = 0; d < D; ++d) xAtBuild_[a][i][d] = flat[D * i + d];
+    xAtBuild_.resize(watched_.size());
+    for (std::size_t q = 0; q < watched_.size(); ++q) {
+        const auto flat =
+            in.array<double>(fmt::format("{}.positionsAtBuild{}", prefix, watched_[q]));
+        xAtBuild_[q].resize(flat.size() / D);
+        for (std::size_t i = 0; i < xAtBuild_[q].size(); ++i)
+            for (int d = 0; d < D; ++d) xAtBuild_[q][i][d] = flat[D * i + d];
     }
     for (std::size_t a = 0; a < sets_.size(); ++a)
         for (std::size_t b = 0; b < sets_.size(); ++b)

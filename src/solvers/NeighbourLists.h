@@ -2,9 +2,10 @@
 // The neighbour lists of a scene: one Verlet list with a skin (NeighbourList.h) for every ordered
 // pair (destination set, source set) of its particle sets that a pair loop sums over, with one
 // skin and one rebuild rule. Sets are moving (the phases: sorted by cell at every rebuild, and
-// watched for displacement), // when attached), fixed (wall sets: never move, so sorted by cell
-// once, when attached) or images (the image particles of a mirror: remade from the moving sets at
-// every rebuild, after these are sorted, then sorted themselves; between rebuilds they follow their
+// watched for displacement), fixed (wall sets: sorted by cell once, when attached; a wall set
+// that its condition moves, an inlet's buffer, is watched and sorted again at every rebuild like
+// a phase) or images (the image particles of a mirror: remade from the moving sets at every
+// rebuild, after these are sorted, then sorted themselves; between rebuilds they follow their
 // parents, so the parents' displacement stands for theirs). It keeps the lists (moving a, any set
 // b) and (fixed w, moving or image set b); fixed sets do not interact with each other, and no list
 // has an image set for destination.
@@ -54,9 +55,17 @@ public:
                 const std::vector<ParticleSet<D>*>& images = {},
                 std::function<void(double)> remake = {});
 
+    /// Watches fixed set k (a wall set that a condition moves, an inlet's buffer) like a moving
+    /// one: its displacement counts for the rebuild rule, and each rebuild sorts it again.
+    void watch(std::size_t k) {
+        watched_.push_back(k);
+        invalidate();
+    }
+
     /// Rebuilds every list (sorting the moving sets by cell) when stale(); true when it did.
     bool update();
-    /// True when never built, a set's size changed, or a moving particle has moved skin / 2.
+    /// True when never built, a set's size changed, or a moving (or watched) particle has moved
+    /// skin / 2.
     bool stale() const;
     /// Call after replacing or reordering particles from outside; moved or removed moving
     /// particles are noticed without it.
@@ -97,7 +106,8 @@ private:
     std::vector<CellList<D>> cells_;
     std::vector<NeighbourList> lists_;          ///< dst * sets() + src
     std::vector<char> uncoupled_;               ///< dst * sets() + src: kept empty
-    std::vector<std::vector<Vec<D>>> xAtBuild_; ///< per moving set; empty: never built
+    std::vector<std::size_t> watched_;          ///< the moving sets, then the watched walls
+    std::vector<std::vector<Vec<D>>> xAtBuild_; ///< per watched set; empty: never built
     long builds_ = 0;
 };
 

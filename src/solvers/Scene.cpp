@@ -139,6 +139,9 @@ template <int D> void Scene<D>::buildParticles(const Case& c) {
     // exactly zero to each, at the cost of a pair).
     lists_.attach(grid_, kernel_.supportRadius(), moving, fixed, false, uncoupled, images,
                   [this](double radius) { remakeImages(radius); });
+    startConditions();
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+        if (conditions_[w]->movesWallParticles()) lists_.watch(phases_.size() + w);
     // Images that do not fit the domain are refused now, before any output.
     if (!images_.empty()) lists_.update();
     startInteractions();
@@ -444,6 +447,19 @@ template <int D> double Scene<D>::advance(double dtMax) {
     ++steps_;
     ++step_;
     return dt;
+}
+
+/// Every wall set's condition starts on the built scene.
+template <int D> void Scene<D>::startConditions() {
+    std::vector<ParticleSet<D>*> sets;
+    for (auto& p : phases_) sets.push_back(&p.set);
+    const std::vector<std::string> names = phaseNames();
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        BoundaryStep<D> step{
+            names, sets,   wallInteraction_[w].actsOn, walls_[w].name(), &walls_[w], grid_, time_,
+            dx_,   nextId_};
+        conditions_[w]->start(step);
+    }
 }
 
 /// The boundary conditions' particles inserted or removed before the step; true when a phase

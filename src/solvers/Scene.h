@@ -90,6 +90,7 @@ private:
     void reportReducedStep(double dt, double requested);
     void checkParticles() const;
     bool boundariesBeforeStep();
+    void startConditions();
     void buildImages();
     bool coupledPhases(std::size_t a, std::size_t b) const;
     std::vector<ImageSource<D>> imagesOf(std::size_t k) const;

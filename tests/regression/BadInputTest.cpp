@@ -195,6 +195,40 @@ std::vector<BrokenCase> corpus() {
          },
          {"constant/boundaryConditions:", "symmetry", "of phase 'water' lie beyond its plane",
           "keep the blocks on the side its normal points to"}},
+        {"inletWithTwoSpeeds",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "walls",
+                 "{type: inlet, phase: water, speed: 1, speedTable: {time: [0], speed: [1]}, "
+                 "exit: {point: [0, 0], normal: [1, 0]}}");
+         },
+         {"constant/boundaryConditions:", "walls.speed", "`speed` [m/s] or `speedTable`",
+          "not both"}},
+        {"inletTableTimesFalling",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "walls",
+                 "{type: inlet, phase: water, speedTable: {time: [0, 0.2, 0.1], speed: [0, 1, 1]}, "
+                 "exit: {point: [0, 0], normal: [1, 0]}}");
+         },
+         {"constant/boundaryConditions:", "walls.speedTable.time", "times must rise"}},
+        {"inletExitWithZeroNormal",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "walls",
+                 "{type: inlet, phase: water, speed: 1, exit: {point: [0, 0], normal: [0, 0]}}");
+         },
+         {"constant/boundaryConditions:", "walls.exit.normal", "must not be zero"}},
+        {"inletBufferBeyondItsExit",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "walls",
+                 "{type: inlet, phase: water, speed: 1, exit: {point: [0.1, 0], normal: [1, 0]}}");
+         },
+         {"constant/boundaryConditions:", "walls.exit.point", "beyond the exit plane",
+          "must lie behind it"}},
+        {"inletOfAnUnknownPhase",
+         [](auto d) {
+             set(d, "constant/boundaryConditions", "walls",
+                 "{type: inlet, phase: oil, speed: 1, exit: {point: [0.3, 0], normal: [1, 0]}}");
+         },
+         {"constant/boundaryConditions:", "walls.phase", "no phase is named 'oil'", "water"}},
         {"conditionWithoutWallSet",
          [](auto d) { set(d, "constant/boundaryConditions", "outlet", "{type: dynamic}"); },
          {"constant/boundaryConditions:", "'outlet' is no wall set", "wall sets: walls",

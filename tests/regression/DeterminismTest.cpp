@@ -83,6 +83,10 @@ TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsMirror2D) {
     expectOneChecksum(test::symmetricColumn("determinismMirrorMixture", "mixture", true), 100);
 }
 
+TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsInlet2D) {
+    expectOneChecksum(test::jetIntoPool("determinismInlet"), 100);
+}
+
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical2D) {
     auto dir = test::copyTutorial("damBreak2D", "determinism2D");
     test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");

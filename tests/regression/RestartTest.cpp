@@ -105,6 +105,13 @@ TEST(Restart, ResumedSceneIsBitwiseIdenticalWithAMirror) {
     expectSameAfterRestart(test::symmetricColumn("restartMirrorMixture", "mixture", true), 37, 90);
 }
 
+// An inlet inserting and an overflow removing: the buffer's place, the counters and the ids.
+TEST(Restart, ResumedSceneIsBitwiseIdenticalWhileAnInletInserts) {
+    auto n = expectSameAfterRestart(test::jetIntoPool("restartInlet"), 45, 100);
+    EXPECT_GT(n[1], n[0]) << "particles must have entered before the checkpoint";
+    EXPECT_GT(n[2], n[1]) << "and after it";
+}
+
 /// The time loop: maxSteps `split`, then `-restart latest` to `total`, against one run to
 /// `total` in another directory: same state, same .pvd, same last .vtp files.
 TEST(Restart, ResumedTimeLoopWritesTheSameSeries) {

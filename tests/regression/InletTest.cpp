@@ -1,0 +1,105 @@
+// The inlet condition: a nozzle's buffer of wall particles moving at the jet speed turns into
+// water at its exit plane (test::jetIntoPool: a jet into a pool that spills over a weir into an
+// overflow). Reference: the exact flux, one particle per lattice row and spacing travelled, and
+// the mass balance M(t) = M(0) + M_inserted - M_removed. Metric: the count inserted against the
+// rows the travelled distance has crossed (exact), the buffer's count and its place behind the
+// exit, and the balance (round-off). Restart and thread-count determinism with particles
+// entering and leaving are in RestartTest.cpp and DeterminismTest.cpp.
+
+#include "boundaries/Inlet.h"
+#include "boundaries/Overflow.h"
+#include "io/Case.h"
+#include "solvers/Scene.h"
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+
+#include <cmath>
+#include <numeric>
+
+using namespace tfsph;
+
+namespace {
+
+double totalMass(const ParticleSet<2>& set) {
+    const auto& m = set.scalar("mass");
+    return std::accumulate(m.begin(), m.end(), 0.0);
+}
+
+constexpr double kDx = 0.005;
+
+} // namespace
+
+TEST(Inlet, InsertsOneParticlePerRowAndSpacingTravelledAndBalancesTheMass) {
+    Case c(test::jetIntoPool("inletFlux"));
+    Scene<2> s(c);
+    const auto& inlet = dynamic_cast<const Inlet&>(s.condition(2));
+    const auto& overflow = dynamic_cast<const Overflow&>(s.condition(3));
+    const std::size_t bufferCount = s.walls()[2].size();
+    ASSERT_EQ(bufferCount, 32u);
+    const double m0 = totalMass(s.phase());
+    double start = 0.0;
+    for (int step = 0; step < 8000 && s.time() < 0.5; ++step) {
+        start = s.time();
+        s.advance(1e-3);
+        ASSERT_EQ(s.walls()[2].size(), bufferCount);
+        for (const auto& x : s.walls()[2].position())
+            ASSERT_LE(x[1], 0.22 + 1e-12) << "the buffer stays within its nozzle";
+    }
+    // The buffer advanced to the last step's start: rows at dx/2, 3 dx/2, ... behind the exit.
+    const double travelled = inlet.travelled(0.0, start);
+    EXPECT_NEAR(travelled, start, 1e-12);
+    EXPECT_EQ(inlet.insertedCount(), 8 * static_cast<long>(std::floor(travelled / kDx + 0.5)));
+    EXPECT_GT(inlet.insertedCount(), 400);
+    const double m = s.walls()[2].scalar("mass")[0];
+    EXPECT_NEAR(inlet.insertedMass(), m * static_cast<double>(inlet.insertedCount()), 1e-9 * m);
+    EXPECT_GT(overflow.removedCount()[0], 0) << "the pool must spill into the overflow";
+    // Reference: M(t) = M(0) + M_in - M_out. Tolerance: round-off of the sums.
+    EXPECT_NEAR(totalMass(s.phase()), m0 + inlet.insertedMass() - overflow.removedMass()[0],
+                1e-12 * m0);
+}
+
+TEST(Inlet, TheJetLeavesAtItsSpeed) {
+    // Reference: the free jet's ballistic speed below the exit, sqrt(V^2 + 2 g (y_exit - y)).
+    // Metric: the mean of v_y / that over the water within 2 dx of the exit at t = 0.05 s.
+    // Tolerance: 3 %. (Farther down this free jet, 8 particles wide, runs 4-6 % slower: its
+    // head, 0.05 m below the exit, spreads into the air and holds back what follows.)
+    Case c(test::jetIntoPool("inletSpeed"));
+    Scene<2> s(c);
+    while (s.time() < 0.05) s.advance(1e-3);
+    double ratio = 0.0;
+    int n = 0;
+    const auto& x = s.phase().position();
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (x[i][1] > 0.2 - 2 * kDx && x[i][1] < 0.2) {
+            const double ballistic = std::sqrt(1.0 + 2 * 9.81 * (0.2 - x[i][1]));
+            ratio += -s.phase().vector("velocity")[i][1] / ballistic;
+            ++n;
+        }
+    ASSERT_GE(n, 16);
+    EXPECT_NEAR(ratio / n, 1.0, 0.03);
+}
+
+TEST(Inlet, SpeedTableIsIntegratedExactly) {
+    Case c(test::jetIntoPool("inletTable", "speedTable: {time: [0, 0.1, 0.2], speed: [0, 1, 1]}"));
+    Scene<2> s(c);
+    const auto& inlet = dynamic_cast<const Inlet&>(s.condition(2));
+    EXPECT_DOUBLE_EQ(inlet.speed(0.05), 0.5);
+    EXPECT_DOUBLE_EQ(inlet.speed(0.5), 1.0);
+    EXPECT_NEAR(inlet.travelled(0.0, 0.1), 0.05, 1e-15);
+    EXPECT_NEAR(inlet.travelled(0.05, 0.15), 0.5 * (0.5 + 1.0) * 0.05 + 0.05, 1e-15);
+    EXPECT_NEAR(inlet.travelled(0.0, 0.3), 0.05 + 0.2, 1e-15);
+}
+
+TEST(Inlet, TheSceneReportStatesItsBufferAndSpeed) {
+    Case c(test::jetIntoPool("inletReport"));
+    Scene<2> s(c);
+    s.advance(1e-4);
+    bool found = false;
+    for (const auto& line : s.describe())
+        found = found || line.find("nozzle (inlet): a buffer 0.02 m long feeding phase water at 1 "
+                                   "m/s through the plane through (0.15, 0.2) along (0, -1)") !=
+                             std::string::npos;
+    EXPECT_TRUE(found);
+}
