@@ -192,6 +192,38 @@ inline std::string jetIntoPool(const std::string& name, const std::string& speed
     return dir;
 }
 
+/// A submerged jet (the seed paper's Fig. 13, dx = 2.5 mm): a nozzle D_j = 0.02 m wide, its
+/// pipe walls to either side, shoots water down at `speed` m/s from its exit 0.1 m above the
+/// floor of a tank 0.3 m wide filled to 0.25 m, whose overflow removes what rises above 0.262 m;
+/// `shifting`: the water's shifting model entry of system/sphSchemes.
+inline std::string submergedJet(const std::string& name, double speed,
+                                const std::string& shifting) {
+    std::string dir = copyTutorial("damBreak2D", name);
+    std::ofstream(dir + "/constant/geometry")
+        << "dimension: 2\nparticleSpacing: 0.0025\n"
+           "domain: {min: [-0.03, -0.03], max: [0.33, 0.33]}\n"
+           "blocks:\n"
+           "  - {name: below, phase: water, shape: box, min: [0, 0], max: [0.3, 0.2], "
+           "hydrostatic: true}\n"
+           "  - {name: left, phase: water, shape: box, min: [0, 0.2], max: [0.1325, 0.25], "
+           "hydrostatic: true}\n"
+           "  - {name: right, phase: water, shape: box, min: [0.1675, 0.2], max: [0.3, 0.25], "
+           "hydrostatic: true}\n"
+           "walls:\n"
+           "  - {name: tank, shape: tank, min: [0, 0], max: [0.3, 0.27], open: [yMax]}\n"
+           "  - {name: pipeLeft, shape: box, min: [0.1325, 0.2], max: [0.14, 0.28]}\n"
+           "  - {name: pipeRight, shape: box, min: [0.16, 0.2], max: [0.1675, 0.28]}\n"
+           "  - {name: nozzle, shape: box, min: [0.14, 0.2], max: [0.16, 0.2125]}\n";
+    std::ofstream(dir + "/constant/boundaryConditions")
+        << "tank: {type: overflow, removeBeyond: [{point: [0, 0.262], normal: [0, 1]}]}\n"
+           "pipeLeft: {type: dynamic}\npipeRight: {type: dynamic}\n"
+           "nozzle: {type: inlet, phase: water, speed: "
+        << speed << ", exit: {point: [0.15, 0.2], normal: [0, -1]}}\n";
+    setKey(dir, "constant/phaseProperties", "phases.water.c0", "30");
+    setKey(dir, "system/sphSchemes", "phases.water.shifting", shifting);
+    return dir;
+}
+
 /// Writes `text` to caseDir/file, creating directories.
 inline void writeFile(const std::string& caseDir, const std::string& file,
                       const std::string& text) {

@@ -34,6 +34,10 @@ densityDiffusion:
   Fourtakas: {delta: 0.1}    # delta [-]
   MolteniColagrossi: {delta: 0.1}
   none: {}
+shifting:
+  none: {}
+  Xu: {chi: 0.01}            # chi [-] (Xu et al. 2009; seed paper Eq. 26)
+  Lind: {A: 2, surfaceConcentration: 0.75, maxDisplacement: 0.2}   # D = A h |v| dt; free surface below C; cap [h]
 timeIntegration:
   Symplectic: {}
   Verlet: {eulerEvery: 40}   # an Euler step every eulerEvery steps

@@ -9,6 +9,7 @@ materials:                             # the defaults of a phase's schemes by it
   weaklyCompressible:
     artificialViscosity: {type: Monaghan}  # Monaghan | none
     densityDiffusion: {type: Fourtakas}    # Fourtakas | MolteniColagrossi | none
+    shifting: {type: none}                 # none | Xu | Lind: particle shifting after each step
   elastoPlastic:
     artificialViscosity: {type: none}    # Monaghan | none (alpha, beta with the soil sound speed)
     artificialStress: {type: none}       # MonaghanGray | none, against the tensile instability

@@ -1,5 +1,6 @@
 #include "boundaries/Inlet.h"
 
+#include "boundaries/PlaneEntry.h"
 #include "core/Checkpoint.h"
 #include "core/Log.h"
 #include "core/Registry.h"
@@ -49,21 +50,13 @@ Inlet::Inlet(const Dictionary& dict) : dict_(dict) {
 }
 
 void Inlet::configure(int dimension) {
-    const Dictionary exit = dict_.sub("exit");
-    auto vec = [&](const char* key) {
-        const Eigen::VectorXd v = dimension == 2 ? Eigen::VectorXd(exit.getVec<2>(key))
-                                                 : Eigen::VectorXd(exit.getVec<3>(key));
-        Eigen::Vector3d out = Eigen::Vector3d::Zero();
-        out.head(dimension) = v;
-        return out;
-    };
     dimension_ = dimension;
-    point_ = vec("point");
-    const Eigen::Vector3d n = vec("normal");
-    if (!(n.norm() > 0))
-        exit.fail("normal", "the normal of an inlet's exit must not be zero (it points the way "
-                            "the particles leave the buffer, e.g. [0, -1] for a jet downwards)");
-    normal_ = n.normalized();
+    const PlaneEntry exit =
+        readPlane(dict_.sub("exit"), dimension, "an inlet's exit",
+                  "it points the way the particles leave the buffer, e.g. [0, -1] for a jet "
+                  "downwards");
+    point_ = exit.point;
+    normal_ = exit.normal;
 }
 
 double Inlet::speed(double t) const {

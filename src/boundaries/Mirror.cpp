@@ -1,6 +1,7 @@
 #include "boundaries/Mirror.h"
 
 #include "boundaries/ImageCopy.h"
+#include "boundaries/PlaneEntry.h"
 #include "core/Log.h"
 #include "core/Registry.h"
 
@@ -11,21 +12,13 @@ namespace tfsph {
 Mirror::Mirror(const Dictionary& dict) : dict_(dict) {}
 
 void Mirror::configure(int dimension) {
-    auto vec = [&](const char* key) {
-        const Eigen::VectorXd v = dimension == 2 ? Eigen::VectorXd(dict_.getVec<2>(key))
-                                                 : Eigen::VectorXd(dict_.getVec<3>(key));
-        Eigen::Vector3d out = Eigen::Vector3d::Zero();
-        out.head(dimension) = v;
-        return out;
-    };
     dimension_ = dimension;
-    point_ = vec("point");
-    const Eigen::Vector3d n = vec("normal");
-    if (!(n.norm() > 0))
-        dict_.fail("normal", "the normal of a mirror plane must not be zero (it points from the "
-                             "plane into the particles' side, e.g. [1, 0] for a plane x = x0 with "
-                             "the particles at x > x0)");
-    normal_ = n.normalized();
+    const PlaneEntry plane =
+        readPlane(dict_, dimension, "a mirror plane",
+                  "it points from the plane into the particles' side, e.g. [1, 0] for a plane "
+                  "x = x0 with the particles at x > x0");
+    point_ = plane.point;
+    normal_ = plane.normal;
 }
 
 /// x -> x - 2 ((x - p).n) n: R = I - 2 n n^T, b = 2 (p.n) n.

@@ -1,5 +1,6 @@
 #include "boundaries/Overflow.h"
 
+#include "boundaries/PlaneEntry.h"
 #include "core/Checkpoint.h"
 #include "core/Dictionary.h"
 #include "core/Log.h"
@@ -19,22 +20,12 @@ Overflow::Overflow(const Dictionary& dict) {
 }
 
 void Overflow::configure(int dimension) {
-    auto vec = [&](const Dictionary& e, const char* key) {
-        const Eigen::VectorXd v =
-            dimension == 2 ? Eigen::VectorXd(e.getVec<2>(key)) : Eigen::VectorXd(e.getVec<3>(key));
-        Eigen::Vector3d out = Eigen::Vector3d::Zero();
-        out.head(dimension) = v;
-        return out;
-    };
     dimension_ = dimension;
     planes_.clear();
     for (const auto& e : planeEntries_) {
-        const Eigen::Vector3d n = vec(e, "normal");
-        if (!(n.norm() > 0))
-            e.fail("normal", "the normal of an overflow plane must not be zero (it points out of "
-                             "the water, e.g. [0, 1] for a water level)");
-        const Eigen::Vector3d unit = n.normalized();
-        planes_.push_back({unit, unit.dot(vec(e, "point"))});
+        const PlaneEntry p = readPlane(e, dimension, "an overflow plane",
+                                       "it points out of the water, e.g. [0, 1] for a water level");
+        planes_.push_back({p.normal, p.normal.dot(p.point)});
     }
 }
 

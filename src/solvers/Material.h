@@ -87,6 +87,10 @@ public:
     virtual void stateChanged(PhaseState<D>& s) = 0;
     /// "acceleration", "densityRate" and the rates of integratedScalars() at the current state.
     virtual void computeRates(PhaseState<D>& s) = 0;
+    /// Whether the phase shifts its particles after each step (a shifting model), and the
+    /// shift itself after a step of dt, on lists and images that hold the phase as it now is.
+    virtual bool shifts() const { return false; }
+    virtual void shift(PhaseState<D>& /*s*/, double /*dt*/) {}
     /// The largest stable step for the rates last computed, and its estimate before the run.
     virtual double stableTimeStep(const PhaseState<D>& s) const = 0;
     virtual double estimatedTimeStep() const = 0;

@@ -437,6 +437,7 @@ template <int D> double Scene<D>::advance(double dtMax) {
         interactions_[k].model->beforeStep(s, step_);
     }
     const double dt = schemes_.integrator->advance(*this, fixed ? requested : dtMax);
+    shiftParticles(dt);
     if (fixed && dt < requested * (1.0 - 1e-12)) reportReducedStep(dt, requested);
     // Integration = the step minus its rate evaluations (updates, EOS, checks).
     times_.add(Phase::integration,
@@ -447,6 +448,25 @@ template <int D> double Scene<D>::advance(double dtMax) {
     ++steps_;
     ++step_;
     return dt;
+}
+
+/// The phases with a shifting model shift their particles after the step of dt (seed paper
+/// Eq. 25), on lists and images of the state the step reached; the state then changed.
+template <int D> void Scene<D>::shiftParticles(double dt) {
+    bool any = false;
+    for (const auto& p : phases_) any = any || p.material->shifts();
+    if (!any) return;
+    {
+        ScopedPhase t(times_, Phase::neighbours);
+        lists_.update();
+        refreshImages();
+    }
+    for (std::size_t k = 0; k < phases_.size(); ++k)
+        if (phases_[k].material->shifts()) {
+            PhaseState<D> s = state(k);
+            phases_[k].material->shift(s, dt);
+        }
+    stateChanged();
 }
 
 /// Every wall set's condition starts on the built scene.

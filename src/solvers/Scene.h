@@ -91,6 +91,7 @@ private:
     void checkParticles() const;
     bool boundariesBeforeStep();
     void startConditions();
+    void shiftParticles(double dt);
     void buildImages();
     bool coupledPhases(std::size_t a, std::size_t b) const;
     std::vector<ImageSource<D>> imagesOf(std::size_t k) const;

@@ -87,6 +87,11 @@ TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsInlet2D) {
     expectOneChecksum(test::jetIntoPool("determinismInlet"), 100);
 }
 
+TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsShifting2D) {
+    expectOneChecksum(test::submergedJet("determinismShiftingLind", 2.0, "{type: Lind}"), 40);
+    expectOneChecksum(test::submergedJet("determinismShiftingXu", 2.0, "{type: Xu}"), 40);
+}
+
 TEST(Determinism, OneAndTwoThreadsBitwiseIdentical2D) {
     auto dir = test::copyTutorial("damBreak2D", "determinism2D");
     test::setKey(dir, "constant/geometry", "particleSpacing", "0.0028575");

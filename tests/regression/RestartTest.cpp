@@ -112,6 +112,11 @@ TEST(Restart, ResumedSceneIsBitwiseIdenticalWhileAnInletInserts) {
     EXPECT_GT(n[2], n[1]) << "and after it";
 }
 
+// Particle shifting after each step (Lind's, through its neighbour pass).
+TEST(Restart, ResumedSceneIsBitwiseIdenticalWithShifting) {
+    expectSameAfterRestart(test::submergedJet("restartShifting", 2.0, "{type: Lind}"), 17, 40);
+}
+
 /// The time loop: maxSteps `split`, then `-restart latest` to `total`, against one run to
 /// `total` in another directory: same state, same .pvd, same last .vtp files.
 TEST(Restart, ResumedTimeLoopWritesTheSameSeries) {

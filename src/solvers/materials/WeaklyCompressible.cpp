@@ -3,6 +3,7 @@
 #include "core/Registry.h"
 #include "models/viscosity/LaminarViscosity.h"
 #include "solvers/ParticleChecks.h"
+#include "solvers/PeriodicImage.h"
 #include "solvers/SceneSetup.h"
 #include "terms/water/Continuity.h"
 #include "terms/water/DensityDiffusion.h"
@@ -40,6 +41,72 @@ void WeaklyCompressible<D>::configure(const Dictionary& schemes, const SceneFact
     Dictionary diffDict = schemes.sub("densityDiffusion");
     diffusion_ = Registry<DensityDiffusion>::instance().create(diffDict)->coefficients();
     diffName_ = diffDict.get<std::string>("type");
+    Dictionary shiftDict = schemes.sub("shifting");
+    shifting_ = Registry<Shifting>::instance().create(shiftDict);
+    shiftingName_ = shiftDict.get<std::string>("type");
+}
+
+/// The neighbour sums of the shifting model over the phase, its images and its walls (within the
+/// support, the particle itself left out), then its displacements applied (Eq. 25; velocities
+/// kept).
+template <int D> void WeaklyCompressible<D>::shift(PhaseState<D>& s, double dt) {
+    struct Source {
+        const Vec<D>* x;
+        const double *m, *rho;
+        const NeighbourList* list;
+    };
+    auto source = [&](const ParticleSet<D>& set, std::size_t list) {
+        return Source{set.position().data(), set.scalar("mass").data(),
+                      set.scalar("density").data(), &s.lists(s.self, list)};
+    };
+    std::vector<Source> sources{source(s.set, s.self)};
+    for (const auto& img : s.images) sources.push_back(source(*img.set, img.list));
+    for (std::size_t w = 0; w < s.walls.size(); ++w)
+        sources.push_back(source(s.walls[w], s.firstWall + w));
+    auto& x = s.set.position();
+    const auto& v = s.set.vector("velocity");
+    const auto& m = s.set.scalar("mass");
+    const auto& rho = s.set.scalar("density");
+    const KernelTable& kernel = *scene_.kernel;
+    const PeriodicImage<D, true> image(*scene_.grid);
+    double w0 = 0.0, f0 = 0.0;
+    kernel.eval(0.0, w0, f0);
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+    shiftingSums_.assign(x.size(), ShiftingSums{});
+    shiftingSpeed_.resize(x.size());
+    double maxSpeed = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : maxSpeed)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        ShiftingSums& sum = shiftingSums_[i];
+        for (const Source& src : sources)
+            for (std::size_t t = 0; t < src.list->size(i); ++t) {
+                const std::uint32_t j = src.list->begin(i)[t];
+                const Vec<D> r = image(x[i], src.x[j]);
+                const double r2 = r.squaredNorm();
+                if (r2 >= kernel.radius2() || r2 == 0.0) continue;
+                double w, f;
+                kernel.eval(r2, w, f);
+                const double dist = std::sqrt(r2), volume = src.m[j] / src.rho[j];
+                for (int d = 0; d < D; ++d) {
+                    sum.inverseSquare[d] += src.m[j] * r[d] / (r2 * dist);
+                    sum.gradC[d] += volume * f * r[d];
+                }
+                sum.distance += dist;
+                sum.count += 1.0;
+                sum.mass += src.m[j];
+                sum.concentration += volume * w;
+            }
+        sum.concentration += m[i] / rho[i] * w0;
+        shiftingSpeed_[i] = v[i].norm();
+        maxSpeed = std::max(maxSpeed, shiftingSpeed_[i]);
+    }
+    shiftingDisplacement_.assign(D * x.size(), 0.0);
+    const ShiftingContext context{kernel.h(), scene_.dx, dt, maxSpeed, D};
+    shifting_->displacements(shiftingSums_.data(), shiftingSpeed_.data(), x.size(), context,
+                             shiftingDisplacement_.data());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+        for (int d = 0; d < D; ++d) x[i][d] += shiftingDisplacement_[D * i + d];
 }
 
 // Pressure and sound speed follow from the density by the EOS at every state change; they
@@ -420,6 +487,8 @@ std::vector<std::string> WeaklyCompressible<D>::describe(const std::string& name
         terms.push_back(
             fmt::format("density diffusion {} (delta {})", diffName_, diffusion_.delta));
     if (scene_.gravity.norm() > 0) terms.push_back("gravity");
+    if (shifting_->active())
+        terms.push_back(fmt::format("particle shifting {}", shifting_->describe()));
     out.push_back(fmt::format("  {} active terms: {}", name, fmt::join(terms, ", ")));
     // The fused loop as the selection assembled it (src/terms/water); the mixture's form is
     // the one its interaction asks for at run time.

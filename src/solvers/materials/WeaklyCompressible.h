@@ -8,6 +8,7 @@
 
 #include "models/densityDiffusion/DensityDiffusion.h"
 #include "models/eos/EquationOfState.h"
+#include "models/shifting/Shifting.h"
 #include "models/viscosity/ArtificialViscosity.h"
 #include "solvers/Material.h"
 #include "terms/water/WaterPair.h"
@@ -29,6 +30,8 @@ public:
     bool integratesWallDensity() const override { return true; }
     void stateChanged(PhaseState<D>& s) override;
     void computeRates(PhaseState<D>& s) override;
+    bool shifts() const override { return shifting_->active(); }
+    void shift(PhaseState<D>& s, double dt) override;
     double stableTimeStep(const PhaseState<D>& s) const override;
     double estimatedTimeStep() const override;
     double referenceDensity() const override { return eos_->rho0(); }
@@ -53,10 +56,13 @@ private:
     void clampDensity(ParticleSet<D>& wall) const;
     static const double* liquidFraction(const ParticleSet<D>& set);
 
-    std::string eosName_, avName_, viscName_, diffName_;
+    std::string eosName_, avName_, viscName_, diffName_, shiftingName_;
     std::unique_ptr<EquationOfState> eos_;
     ArtificialViscosityCoefficients av_;
     DensityDiffusionCoefficients diffusion_;
+    std::unique_ptr<Shifting> shifting_;
+    std::vector<ShiftingSums> shiftingSums_; ///< per particle, the last shift's
+    std::vector<double> shiftingSpeed_, shiftingDisplacement_;
     double nu_ = 0.0;
     SceneFacts<D> scene_{};
     std::vector<Block> blocks_;
