@@ -313,16 +313,19 @@ void WeaklyCompressible<D>::fluidRates(PhaseState<D>& s) {
                         ? s.set.vector("pressureGradient").data()
                         : nullptr;
     const auto n = static_cast<std::ptrdiff_t>(acc.size());
+    // A scene without a mirror compiles no image loop into its particles' sums.
+    withBool(!s.images.empty(), [&](auto images) {
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        FluidSums<D> sums;
-        particleRates<Selection>(s, i, k, sums);
-        if (gradP)
-            for (int d = 0; d < D; ++d) gradP[i][d] = sums.g[d];
-        for (int d = 0; d < D; ++d) acc[i][d] = sums.a[d] + gravity[d];
-        drho[i] = sums.drho;
-        maxMu_[i] = sums.mu;
-    }
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            FluidSums<D> sums;
+            particleRates<Selection, decltype(images)::value>(s, i, k, sums);
+            if (gradP)
+                for (int d = 0; d < D; ++d) gradP[i][d] = sums.g[d];
+            for (int d = 0; d < D; ++d) acc[i][d] = sums.a[d] + gravity[d];
+            drho[i] = sums.drho;
+            maxMu_[i] = sums.mu;
+        }
+    });
 }
 
 /// Calls f(std::integral_constant<bool, a>, std::integral_constant<bool, b>): picks one of
@@ -341,7 +344,7 @@ template <class F> static void dispatch2(bool a, bool b, F&& f) {
 }
 
 template <int D>
-template <class Selection>
+template <class Selection, bool IMAGES>
 void WeaklyCompressible<D>::particleRates(const PhaseState<D>& s, std::size_t i,
                                           const PairConstants<D>& k, FluidSums<D>& sums) const {
     const PairParticle<D> pi = particleOf(fluidPair_, i);
@@ -350,10 +353,12 @@ void WeaklyCompressible<D>::particleRates(const PhaseState<D>& s, std::size_t i,
         const auto& own = s.lists(s.self, s.self);
         using Own = typename Selection::Own;
         waterNeighbours<D, PER, Own>(pi, fluidPair_, own.begin(i), own.size(i), k, sums);
-        for (std::size_t m = 0; m < s.images.size(); ++m) {
-            const auto& list = s.lists(s.self, s.images[m].list);
-            waterNeighbours<D, PER, Own>(pi, imagePair_[m], list.begin(i), list.size(i), k, sums);
-        }
+        if constexpr (IMAGES)
+            for (std::size_t m = 0; m < s.images.size(); ++m) {
+                const auto& list = s.lists(s.self, s.images[m].list);
+                waterNeighbours<D, PER, Own>(pi, imagePair_[m], list.begin(i), list.size(i), k,
+                                             sums);
+            }
         for (std::size_t w = 0; w < s.walls.size(); ++w)
             dispatch2(av_.walls, s.wallInteraction[w].noSlip, [&](auto avw, auto lamw) {
                 using Walls =

@@ -48,7 +48,7 @@ private:
                         PairFields<D>& out) const;
     PairConstants<D> pairConstants() const;
     template <class Selection> void fluidRates(PhaseState<D>& s);
-    template <class Selection>
+    template <class Selection, bool IMAGES>
     void particleRates(const PhaseState<D>& s, std::size_t i, const PairConstants<D>& k,
                        FluidSums<D>& sums) const;
     void wallRates(PhaseState<D>& s, std::size_t w);
