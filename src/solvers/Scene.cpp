@@ -156,6 +156,7 @@ template <int D> bool Scene<D>::coupledPhases(std::size_t a, std::size_t b) cons
 
 /// One image set per image condition and phase it acts on (made at every list rebuild).
 template <int D> void Scene<D>::buildImages() {
+    checkImagePlanes();
     for (std::size_t c = 0; c < imageConditions_.size(); ++c)
         for (std::size_t k = 0; k < phases_.size(); ++k) {
             if (!imageActsOn_[c][k]) continue;
@@ -170,6 +171,31 @@ template <int D> void Scene<D>::buildImages() {
             const std::string name = imageNames_[c] + "." + phases_[k].name;
             images_.push_back({c, k, imageStructure(phases_[k].set, name), {}});
         }
+}
+
+/// What the images do not cover is refused: two image conditions with different maps (their
+/// corner would need images of images), and a wall set its condition moves (an inlet's buffer)
+/// reaching beyond a mirror (it would insert particles there).
+template <int D> void Scene<D>::checkImagePlanes() const {
+    std::vector<ImageMap<D>> maps(imageConditions_.size());
+    for (std::size_t c = 0; c < imageConditions_.size(); ++c) {
+        imageConditions_[c]->images(phases_[0].set, 0.0, maps[c]);
+        if (c > 0 && !maps[c].R.isApprox(maps[0].R))
+            inputError("constant/boundaryConditions: {} and {}: two mirrors that are not "
+                       "parallel meet at a corner, which needs images of images (not built); "
+                       "keep one, or parallel ones",
+                       imageNames_[0], imageNames_[c]);
+        for (std::size_t w = 0; w < walls_.size(); ++w) {
+            if (!conditions_[w]->movesWallParticles()) continue;
+            ImageMap<D> beyond;
+            imageConditions_[c]->images(walls_[w], 0.0, beyond);
+            if (!beyond.parents.empty())
+                inputError("constant/boundaryConditions: {}: wall set '{}' ({}) reaches beyond "
+                           "the plane; a moving wall set lies on the particles' side of a "
+                           "mirror (build the half of a nozzle there)",
+                           imageNames_[c], walls_[w].name(), wallBcNames_[w]);
+        }
+    }
 }
 
 /// At the start no particle lies beyond a mirror's plane (its images stand for that side): the

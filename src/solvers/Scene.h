@@ -93,6 +93,7 @@ private:
     void startConditions();
     void shiftParticles(double dt);
     void buildImages();
+    void checkImagePlanes() const;
     bool coupledPhases(std::size_t a, std::size_t b) const;
     std::vector<ImageSource<D>> imagesOf(std::size_t k) const;
     void checkNoneBeyond(std::size_t condition, const ParticleSet<D>& phase) const;

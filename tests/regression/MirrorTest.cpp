@@ -199,3 +199,32 @@ TEST(Mirror, ImagingOnePhaseOfAnInteractionIsRefused) {
             << e.what();
     }
 }
+
+TEST(Mirror, TwoMirrorsThatMeetAtACornerAreRefused) {
+    const std::string dir = test::symmetricColumn("mirrorCorner", "water", true);
+    test::setKey(dir, "constant/boundaryConditions", "floorMirror",
+                 "{type: mirror, point: [0, -0.05], normal: [0, 1]}");
+    Case c(dir);
+    try {
+        Scene<2> s(c);
+        FAIL() << "two mirrors that meet must be refused";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("needs images of images"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(Mirror, AnInletBufferAcrossTheMirrorIsRefused) {
+    const std::string dir = test::jetIntoPool("mirrorAcrossBuffer");
+    test::setKey(dir, "constant/boundaryConditions", "symmetry",
+                 "{type: mirror, point: [0.15, 0], normal: [1, 0]}");
+    Case c(dir);
+    try {
+        Scene<2> s(c);
+        FAIL() << "a buffer beyond the mirror must be refused";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("wall set 'nozzle' (inlet) reaches beyond"),
+                  std::string::npos)
+            << e.what();
+    }
+}
