@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-foreach(app tfsphSolver tfsphCheckCase tfsphSurgeFront tfsphToCsv)
+foreach(app tfsphSolver tfsphCheckCase tfsphSurgeFront tfsphToCsv tfsphScourProfile)
   add_executable(${app} ${app}/${app}.cpp)
   target_link_libraries(${app} PRIVATE tfsph CLI11::CLI11)
   target_compile_options(${app} PRIVATE ${TFSPH_WARNINGS})
