@@ -27,8 +27,8 @@ inline PlaneEntry readPlane(const Dictionary& entry, int dimension, const std::s
         return out;
     };
     PlaneEntry p;
-    p.point = vec("point");
     const Eigen::Vector3d n = vec("normal");
+    p.point = vec("point");
     if (!(n.norm() > 0))
         entry.fail("normal", "the normal of " + what + " must not be zero (" + hint + ")");
     p.normal = n.normalized();
