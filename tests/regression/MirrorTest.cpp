@@ -185,46 +185,34 @@ TEST(Mirror, HalfSubmergedCollapseFollowsTheWholeOneInTheExchangeForm) {
     EXPECT_LT(a.largest, 1e-12);
 }
 
-TEST(Mirror, ImagingOnePhaseOfAnInteractionIsRefused) {
-    const std::string dir =
-        test::symmetricColumn("mirrorOnePhase", "mixture", true,
-                              "{type: mirror, point: [0, 0], normal: [1, 0], phases: [soil]}");
+/// Building the scene of `dir` fails with an InputError whose message holds `text`.
+static void expectRefused(const std::string& dir, const std::string& text) {
     Case c(dir);
     try {
         Scene<2> s(c);
-        FAIL() << "a mirror of one phase of an interaction must be refused";
+        FAIL() << "the scene must be refused with '" << text << "'";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("acts on both phases of an interaction or on neither"),
-                  std::string::npos)
-            << e.what();
+        EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
     }
+}
+
+TEST(Mirror, ImagingOnePhaseOfAnInteractionIsRefused) {
+    expectRefused(
+        test::symmetricColumn("mirrorOnePhase", "mixture", true,
+                              "{type: mirror, point: [0, 0], normal: [1, 0], phases: [soil]}"),
+        "acts on both phases of an interaction or on neither");
 }
 
 TEST(Mirror, TwoMirrorsThatMeetAtACornerAreRefused) {
     const std::string dir = test::symmetricColumn("mirrorCorner", "water", true);
     test::setKey(dir, "constant/boundaryConditions", "floorMirror",
                  "{type: mirror, point: [0, -0.05], normal: [0, 1]}");
-    Case c(dir);
-    try {
-        Scene<2> s(c);
-        FAIL() << "two mirrors that meet must be refused";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("needs images of images"), std::string::npos)
-            << e.what();
-    }
+    expectRefused(dir, "needs images of images");
 }
 
 TEST(Mirror, AnInletBufferAcrossTheMirrorIsRefused) {
     const std::string dir = test::jetIntoPool("mirrorAcrossBuffer");
     test::setKey(dir, "constant/boundaryConditions", "symmetry",
                  "{type: mirror, point: [0.15, 0], normal: [1, 0]}");
-    Case c(dir);
-    try {
-        Scene<2> s(c);
-        FAIL() << "a buffer beyond the mirror must be refused";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("wall set 'nozzle' (inlet) reaches beyond"),
-                  std::string::npos)
-            << e.what();
-    }
+    expectRefused(dir, "wall set 'nozzle' (inlet) reaches beyond");
 }
