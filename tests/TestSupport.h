@@ -192,6 +192,28 @@ inline std::string jetIntoPool(const std::string& name, const std::string& speed
     return dir;
 }
 
+/// A jet symmetric about x = 0 (dx = 0.005 m): a nozzle buffer 8 particles wide and 4 rows long
+/// shoots water down at 1 m/s from its exit at y = 0.15 m into a pool 0.3 m wide and 0.09 m
+/// deep. `half`: the pool's right half against a mirror at x = 0, the nozzle and the tank whole.
+inline std::string symmetricJet(const std::string& name, bool half) {
+    std::string dir = copyTutorial("damBreak2D", name);
+    std::ofstream(dir + "/constant/geometry")
+        << "dimension: 2\nparticleSpacing: 0.005\n"
+           "domain: {min: [-0.2, -0.03], max: [0.2, 0.25]}\n"
+           "blocks:\n  - {name: pool, phase: water, shape: box, min: ["
+        << (half ? "0" : "-0.15")
+        << ", 0], max: [0.15, 0.09], hydrostatic: true}\n"
+           "walls:\n"
+           "  - {name: tank, shape: tank, min: [-0.15, 0], max: [0.15, 0.12], open: [yMax]}\n"
+           "  - {name: nozzle, shape: box, min: [-0.02, 0.15], max: [0.02, 0.17]}\n";
+    std::ofstream(dir + "/constant/boundaryConditions")
+        << "tank: {type: dynamic}\n"
+           "nozzle: {type: inlet, phase: water, speed: 1, exit: {point: [0, 0.15], normal: [0, "
+           "-1]}}\n"
+        << (half ? "symmetry: {type: mirror, point: [0, 0], normal: [1, 0]}\n" : "");
+    return dir;
+}
+
 /// A submerged jet (the seed paper's Fig. 13, dx = 2.5 mm): a nozzle D_j = 0.02 m wide, its
 /// pipe walls to either side, shoots water down at `speed` m/s from its exit 0.1 m above the
 /// floor of a tank 0.3 m wide filled to 0.25 m, whose overflow removes what rises above 0.262 m;

@@ -19,6 +19,7 @@
 
 namespace tfsph {
 
+class BoundaryCondition;
 class CheckpointReader;
 class CheckpointWriter;
 class Dictionary;
@@ -43,6 +44,9 @@ template <int D> struct BoundaryStep {
     double time;   ///< the clock at the start of the step [s]
     double dx;     ///< the particle spacing [m]
     Index& nextId; ///< the next free particle id, for inserted particles
+    /// The conditions that make images (mirrors): where one's imagedAt holds, its images stand
+    /// for the particles, so a condition inserts none there.
+    const std::vector<const BoundaryCondition*>& imaging;
 };
 
 /// Image particles of a phase: parent particle parents[k] has its image at R x + b, where every
@@ -83,6 +87,9 @@ public:
     /// (every particle whose image may come within `radius` of a particle), and their map.
     virtual void images(const ParticleSet<2>&, double /*radius*/, ImageMap<2>&) const {}
     virtual void images(const ParticleSet<3>&, double /*radius*/, ImageMap<3>&) const {}
+    /// Whether the images stand for the particles at x (beyond a mirror's plane; the components
+    /// past the scene's dimension are 0).
+    virtual bool imagedAt(const Eigen::Vector3d& /*x*/) const { return false; }
     /// A line of the scene report beyond the condition's type ("" for none).
     virtual std::string describe() const { return ""; }
     /// State outside the particle fields that outlives a step, as records under `prefix`.

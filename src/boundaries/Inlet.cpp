@@ -120,9 +120,11 @@ template <int D> bool Inlet::feed(BoundaryStep<D>& s) {
         x[i] += step * n;
         v[i] = velocity;
         if ((x[i] - p).dot(n) <= 0) continue;
-        insert(buffer, i, phase, s.nextId++);
-        ++count;
-        mass += buffer.scalar("mass")[i];
+        if (!imaged(s, x[i])) {
+            insert(buffer, i, phase, s.nextId++);
+            ++count;
+            mass += buffer.scalar("mass")[i];
+        }
         x[i] -= length_ * n;
     }
     if (count == 0) return false;
@@ -133,6 +135,15 @@ template <int D> bool Inlet::feed(BoundaryStep<D>& s) {
                     "kg); since t = 0: {} particles, {:.6g} kg",
                     s.name, s.time, count, phase_, mass, insertedCount_, insertedMass_));
     return true;
+}
+
+/// Whether a mirror's images stand for the phase at x: the half of a nozzle beyond a mirror
+/// feeds the images, not the phase.
+template <int D> bool Inlet::imaged(const BoundaryStep<D>& s, const Vec<D>& x) {
+    Eigen::Vector3d x3 = Eigen::Vector3d::Zero();
+    x3.head<D>() = x;
+    return std::any_of(s.imaging.begin(), s.imaging.end(),
+                       [&](const BoundaryCondition* c) { return c->imagedAt(x3); });
 }
 
 /// Buffer particle k becomes a particle of `phase`: every array that the buffer holds too is

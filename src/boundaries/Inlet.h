@@ -8,8 +8,10 @@
 // buffer acts on the phases as a dynamic wall moving with that velocity (DynamicBoundary), and
 // the neighbour lists watch it like a phase. The count and mass inserted are kept (and
 // checkpointed), and each insertion is logged with the totals, so that the mass balance can be
-// checked. The speed is constant (`speed`) or a table of (time, speed), linear between its rows
-// and constant beyond them (`speedTable`).
+// checked. A buffer particle that passes the exit beyond a mirror's plane re-enters without
+// inserting one (the mirror's images stand for the phase there), so a nozzle on a symmetry plane
+// is built whole and feeds its half of the scene. The speed is constant (`speed`) or a table of
+// (time, speed), linear between its rows and constant beyond them (`speedTable`).
 
 #include "boundaries/BoundaryCondition.h"
 #include "core/Dictionary.h"
@@ -46,6 +48,7 @@ public:
 private:
     template <int D> bool feed(BoundaryStep<D>& s);
     template <int D> void begin(const BoundaryStep<D>& s);
+    template <int D> static bool imaged(const BoundaryStep<D>& s, const Vec<D>& x);
     template <int D>
     void insert(const ParticleSet<D>& buffer, std::size_t k, ParticleSet<D>& phase, Index id);
 

@@ -6,7 +6,8 @@
 // scene and the plane transmits no shear and no flow. A particle that crosses the plane is
 // reflected back. The condition holds no wall particles: it is an entry of
 // constant/boundaryConditions without one in constant/geometry. Wall sets that meet the plane
-// are not imaged: they must continue beyond it by the kernel support.
+// are not imaged: they must continue beyond it by the kernel support, as a whole nozzle's buffer
+// does (an inlet inserts no particles beyond the plane).
 
 #include "boundaries/BoundaryCondition.h"
 #include "core/Dictionary.h"
@@ -27,6 +28,7 @@ public:
     void images(const ParticleSet<3>& phase, double radius, ImageMap<3>& out) const override {
         parents(phase, radius, out);
     }
+    bool imagedAt(const Eigen::Vector3d& x) const override { return (x - point_).dot(normal_) < 0; }
     bool beforeStep(BoundaryStep<2>& s) override { return reflectCrossed(s); }
     bool beforeStep(BoundaryStep<3>& s) override { return reflectCrossed(s); }
     std::string describe() const override;

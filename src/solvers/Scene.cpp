@@ -174,8 +174,7 @@ template <int D> void Scene<D>::buildImages() {
 }
 
 /// What the images do not cover is refused: two image conditions with different maps (their
-/// corner would need images of images), and a wall set its condition moves (an inlet's buffer)
-/// reaching beyond a mirror (it would insert particles there).
+/// corner would need images of images).
 template <int D> void Scene<D>::checkImagePlanes() const {
     std::vector<ImageMap<D>> maps(imageConditions_.size());
     for (std::size_t c = 0; c < imageConditions_.size(); ++c) {
@@ -185,16 +184,6 @@ template <int D> void Scene<D>::checkImagePlanes() const {
                        "parallel meet at a corner, which needs images of images (not built); "
                        "keep one, or parallel ones",
                        imageNames_[0], imageNames_[c]);
-        for (std::size_t w = 0; w < walls_.size(); ++w) {
-            if (!conditions_[w]->movesWallParticles()) continue;
-            ImageMap<D> beyond;
-            imageConditions_[c]->images(walls_[w], 0.0, beyond);
-            if (!beyond.parents.empty())
-                inputError("constant/boundaryConditions: {}: wall set '{}' ({}) reaches beyond "
-                           "the plane; a moving wall set lies on the particles' side of a "
-                           "mirror (build the half of a nozzle there)",
-                           imageNames_[c], walls_[w].name(), wallBcNames_[w]);
-        }
     }
 }
 
@@ -500,12 +489,26 @@ template <int D> void Scene<D>::startConditions() {
     std::vector<ParticleSet<D>*> sets;
     for (auto& p : phases_) sets.push_back(&p.set);
     const std::vector<std::string> names = phaseNames();
+    const std::vector<const BoundaryCondition*> imaging = imagingConditions();
     for (std::size_t w = 0; w < walls_.size(); ++w) {
-        BoundaryStep<D> step{
-            names, sets,   wallInteraction_[w].actsOn, walls_[w].name(), &walls_[w], grid_, time_,
-            dx_,   nextId_};
+        BoundaryStep<D> step{names,
+                             sets,
+                             wallInteraction_[w].actsOn,
+                             walls_[w].name(),
+                             &walls_[w],
+                             grid_,
+                             time_,
+                             dx_,
+                             nextId_,
+                             imaging};
         conditions_[w]->start(step);
     }
+}
+
+template <int D> std::vector<const BoundaryCondition*> Scene<D>::imagingConditions() const {
+    std::vector<const BoundaryCondition*> out;
+    for (const auto& c : imageConditions_) out.push_back(c.get());
+    return out;
 }
 
 /// The boundary conditions' particles inserted or removed before the step; true when a phase
@@ -515,15 +518,23 @@ template <int D> bool Scene<D>::boundariesBeforeStep() {
     for (auto& p : phases_) sets.push_back(&p.set);
     bool changed = false;
     const std::vector<std::string> names = phaseNames();
+    const std::vector<const BoundaryCondition*> imaging = imagingConditions();
     for (std::size_t w = 0; w < walls_.size(); ++w) {
-        BoundaryStep<D> step{
-            names, sets,   wallInteraction_[w].actsOn, walls_[w].name(), &walls_[w], grid_, time_,
-            dx_,   nextId_};
+        BoundaryStep<D> step{names,
+                             sets,
+                             wallInteraction_[w].actsOn,
+                             walls_[w].name(),
+                             &walls_[w],
+                             grid_,
+                             time_,
+                             dx_,
+                             nextId_,
+                             imaging};
         changed = conditions_[w]->beforeStep(step) || changed;
     }
     for (std::size_t c = 0; c < imageConditions_.size(); ++c) {
         BoundaryStep<D> step{names, sets, imageActsOn_[c], imageNames_[c], nullptr, grid_,
-                             time_, dx_,  nextId_};
+                             time_, dx_,  nextId_,         imaging};
         changed = imageConditions_[c]->beforeStep(step) || changed;
     }
     return changed;

@@ -11,6 +11,7 @@
 // control that the metric sees it.
 
 #include "boundaries/ImageCopy.h"
+#include "boundaries/Inlet.h"
 #include "io/Case.h"
 #include "solvers/Scene.h"
 
@@ -210,9 +211,48 @@ TEST(Mirror, TwoMirrorsThatMeetAtACornerAreRefused) {
     expectRefused(dir, "needs images of images");
 }
 
-TEST(Mirror, AnInletBufferAcrossTheMirrorIsRefused) {
-    const std::string dir = test::jetIntoPool("mirrorAcrossBuffer");
-    test::setKey(dir, "constant/boundaryConditions", "symmetry",
-                 "{type: mirror, point: [0.15, 0], normal: [1, 0]}");
-    expectRefused(dir, "wall set 'nozzle' (inlet) reaches beyond");
+TEST(Mirror, ANozzleOnThePlaneFeedsItsHalfOfTheJet) {
+    // test::symmetricJet: 0.1 s, the jet has reached the pool. Reference: the whole jet. Metric:
+    // the count inserted (exactly half), and the largest distance of a particle of the half run
+    // (those of the pool by start, those inserted to the nearest) from the whole run's.
+    // Tolerance: that of the half dam break (round-off, amplified by the flow).
+    std::vector<Vec<2>> inserted[2];
+    std::map<Index, Vec<2>> start[2], end[2];
+    std::int64_t count[2] = {0, 0};
+    for (int half = 0; half < 2; ++half) {
+        Case c(test::symmetricJet(half ? "mirrorJetHalf" : "mirrorJetWhole", half));
+        Scene<2> s(c);
+        const ParticleSet<2>& water = s.phase();
+        for (std::size_t i = 0; i < water.size(); ++i)
+            start[half][water.id()[i]] = water.position()[i];
+        while (s.time() < 0.1) s.advance(2.5e-4);
+        count[half] = dynamic_cast<const Inlet&>(s.condition(1)).insertedCount();
+        for (std::size_t i = 0; i < water.size(); ++i)
+            (start[half].count(water.id()[i]) ? end[half][water.id()[i]] = water.position()[i]
+                                              : inserted[half].emplace_back(water.position()[i]));
+    }
+    EXPECT_EQ(2 * count[1], count[0]);
+    EXPECT_GE(count[1], 4 * 19) << "0.1 s at 1 m/s: 20 rows of 4";
+    ASSERT_EQ(inserted[1].size(), static_cast<std::size_t>(count[1]));
+    auto key = [](const Vec<2>& x) {
+        return Lattice{std::lround(x[0] / 0.0025), std::lround(x[1] / 0.0025)};
+    };
+    std::map<Lattice, Vec<2>> whole;
+    for (const auto& [id, x] : end[0]) whole[key(start[0].at(id))] = x;
+    double largest = 0.0, asymmetry = 0.0;
+    for (const auto& [id, x] : end[1])
+        largest = std::max(largest, (x - whole.at(key(start[1].at(id)))).norm());
+    for (const auto& [k, y] : whole) {
+        const Vec<2>& partner = whole.at({-k.first, k.second});
+        asymmetry = std::max(asymmetry, std::hypot(y[0] + partner[0], y[1] - partner[1]));
+    }
+    for (const auto& x : inserted[1]) {
+        double nearest = 1.0;
+        for (const auto& y : inserted[0]) nearest = std::min(nearest, (x - y).norm());
+        largest = std::max(largest, nearest);
+    }
+    std::cout << "half jet against whole: " << largest << " m, whole against its mirror image "
+              << asymmetry << " m, inserted " << count[1] << " of " << count[0] << "\n";
+    EXPECT_LT(largest, 1e-6);
+    EXPECT_LT(largest, 3.0 * asymmetry + 1e-12);
 }
