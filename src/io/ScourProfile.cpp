@@ -17,14 +17,22 @@ SurfaceProfile soilSurface(const std::vector<std::array<double, 3>>& points, int
     p.start = start;
     p.column = column;
     const auto n = static_cast<std::size_t>(std::ceil((end - start) / column));
-    p.height.assign(n, bottom);
+    std::vector<std::vector<double>> heights(n);
     for (const auto& q : points) {
         const double h = dimension == 2 ? q[0] : std::hypot(q[0] - axis[0], q[1] - axis[1]);
-        const double up = dimension == 2 ? q[1] : q[2];
         const double k = std::floor((h - start) / column);
         if (k < 0 || k >= static_cast<double>(n)) continue;
-        double& top = p.height[static_cast<std::size_t>(k)];
-        top = std::max(top, up + 0.5 * dx);
+        heights[static_cast<std::size_t>(k)].push_back(dimension == 2 ? q[1] : q[2]);
+    }
+    p.height.assign(n, bottom);
+    for (std::size_t k = 0; k < n; ++k) {
+        // Up from the bottom while the grains touch: one clear of the grain below by more than
+        // a spacing is suspended, not the bed.
+        std::sort(heights[k].begin(), heights[k].end());
+        for (double c : heights[k]) {
+            if (c - 0.5 * dx - p.height[k] > kSuspendedGap * dx) break;
+            p.height[k] = c + 0.5 * dx;
+        }
     }
     return p;
 }

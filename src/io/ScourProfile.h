@@ -1,13 +1,19 @@
 #pragma once
 // The soil surface of a scour scene from its soil particles, and the scour it measures against
 // the initial surface (tfsphScourProfile; the seed paper's Figs. 5-9, 11-12, 14-16). The surface
-// is the top of the highest soil particle (its centre plus dx/2) in each column `column` wide
-// along the horizontal coordinate: x in 2D, the distance from the jet's axis in 3D.
+// is the top of the bed (the highest soil particle's centre plus dx/2, up from the bottom while
+// each particle lies within kSuspendedGap spacings of the one below: grains lifted into the jet
+// are not the bed) in each column `column` wide along the horizontal coordinate: x in 2D, the
+// distance from the jet's axis in 3D.
 
 #include <array>
 #include <vector>
 
 namespace tfsph {
+
+/// The clearance [spacings] between a soil particle's bottom and the top of the one below it
+/// beyond which the particle is suspended rather than part of the bed.
+constexpr double kSuspendedGap = 1.0;
 
 /// Surface heights in the columns [start + k column, start + (k + 1) column).
 struct SurfaceProfile {

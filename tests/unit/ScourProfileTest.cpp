@@ -81,6 +81,27 @@ TEST(ScourProfile, ScouredToTheBottomTakesTheBottom) {
     EXPECT_NEAR(measureScour(p0, p1, 0.25).maxDepth, 0.1, 1e-9);
 }
 
+TEST(ScourProfile, GrainsSuspendedAboveTheBedAreNotItsSurface) {
+    // Over a crater 0.03 m deep at x = 0.25 and a column scoured to the bottom at x = 0.1, grains
+    // lifted into the jet: 1.5 dx clear of the bed (suspended) in every column but one, and one resting
+    // on the bed (clear by less than kSuspendedGap dx, part of it) at x = 0.4.
+    auto crater = [](double x) {
+        return x > 0.1 && x < 0.11 ? 0.1 : std::max(0.0, 0.03 * (1.0 - std::abs(x - 0.25) / 0.06));
+    };
+    auto scoured = bed(0.0, 0.5, crater, none);
+    const SurfaceProfile cut = soilSurface(scoured, 2, {0, 0}, 0.0, 0.5, kDx, kDx, 0.0);
+    for (std::size_t k = 0; k < cut.height.size(); ++k)
+        if (k != 40) scoured.push_back({cut.centre(k), cut.height[k] + 2.0 * kDx, 0});
+    scoured.push_back({0.405, 0.1 + 0.5 * kDx + 0.5 * kDx, 0});
+    const SurfaceProfile p = soilSurface(scoured, 2, {0, 0}, 0.0, 0.5, kDx, kDx, 0.0);
+    for (std::size_t k = 0; k < p.height.size(); ++k)
+        if (k == 40)
+            EXPECT_NEAR(p.height[k], 0.1 + 1.5 * kDx, 1e-12) << "the grain on the bed is its top";
+        else
+            EXPECT_NEAR(p.height[k], cut.height[k], 1e-12) << "column " << k;
+    EXPECT_NEAR(p.height[10], 0.0, 1e-12) << "scoured to the bottom under suspended grains";
+}
+
 TEST(ScourProfile, RadialProfileOfAConicalCraterIn3D) {
     // A cone 0.02 m deep and 0.05 m in radius about the vertical axis through (0.2, 0.2).
     std::vector<std::array<double, 3>> flat, scoured;
