@@ -59,3 +59,4 @@ boundaryCondition:
 shape:
   box: {}                    # min, max [m] required
   tank: {layers: 0, open: []}   # min, max [m] inner box; layers 0 = enough to cover the kernel support
+  cylinder: {innerRadius: 0}   # base, axis, radius [m] required (3D)

@@ -31,6 +31,9 @@ struct WallInteraction {
     /// Per phase of the scene (by index): whether the wall set acts on it (its `phases` key,
     /// all by default; a screen holds the soil and lets the water through).
     std::vector<bool> actsOn;
+    /// Acting on both phases of a mixture, the wall set stands for the mixture beyond it (its
+    /// solid fraction extrapolated from the soil); an inlet's buffer is clear water instead.
+    bool standsForMixture = true;
 };
 
 /// What a condition may change before a step.

@@ -24,6 +24,9 @@ bool copyOf(const std::string& name, const std::string& base) {
 Inlet::Inlet(const Dictionary& dict) : dict_(dict) {
     interaction_.clampDensity = dict.get<bool>("clampDensity");
     interaction_.noSlip = dict.get<bool>("noSlip");
+    // The buffer is the water about to enter, never soil: beside a bed it takes no solid
+    // fraction, so the particles it inserts are clear water (phi_l = 1, their full mass).
+    interaction_.standsForMixture = false;
     phase_ = dict.get<std::string>("phase");
     if (dict.has("speed") == dict.has("speedTable"))
         dict.fail("speed", "an inlet needs `speed` [m/s] or `speedTable` {time: [...], speed: "

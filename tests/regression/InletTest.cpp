@@ -103,3 +103,49 @@ TEST(Inlet, TheSceneReportStatesItsBufferAndSpeed) {
                              std::string::npos;
     EXPECT_TRUE(found);
 }
+
+TEST(Inlet, ANozzleBesideTheSoilFeedsClearWater) {
+    // A buffer two rows high on a saturated bed (tutorials/saturatedColumn2D), shooting along
+    // its surface: the buffer is water about to enter, not mixture, so even its row next to the
+    // soil takes no solid fraction and every particle it inserts has phi_l = 1 and the mass of
+    // clear water. Reference: the mass of the buffer's row farthest from the soil.
+    const std::string dir = test::copyTutorial("saturatedColumn2D", "inletBesideSoil");
+    std::ofstream(dir + "/constant/geometry")
+        << "dimension: 2\nparticleSpacing: 0.005\n"
+           "domain: {min: [-0.03, -0.03], max: [0.33, 0.28]}\n"
+           "blocks:\n"
+           "  - {name: mixture, phase: water, shape: box, min: [0, 0], max: [0.3, 0.1], "
+           "hydrostatic: true}\n"
+           "  - {name: left, phase: water, shape: box, min: [0, 0.1], max: [0.13, 0.2], "
+           "hydrostatic: true}\n"
+           "  - {name: right, phase: water, shape: box, min: [0.17, 0.1], max: [0.3, 0.2], "
+           "hydrostatic: true}\n"
+           "  - {name: above, phase: water, shape: box, min: [0.13, 0.12], max: [0.17, 0.2], "
+           "hydrostatic: true}\n"
+           "  - {name: bed, phase: soil, shape: box, min: [0, 0], max: [0.3, 0.1], "
+           "geostatic: {K0: 0.658}}\n"
+           "walls:\n"
+           "  - {name: tank, shape: tank, min: [0, 0], max: [0.3, 0.25], open: [yMax]}\n"
+           "  - {name: nozzle, shape: box, min: [0.14, 0.1], max: [0.16, 0.11]}\n";
+    std::ofstream(dir + "/constant/boundaryConditions")
+        << "tank: {type: dynamic, noSlip: false}\n"
+           "nozzle: {type: inlet, phase: water, speed: 1, exit: {point: [0.16, 0.105], normal: "
+           "[1, 0]}}\n";
+    Case c(dir);
+    Scene<2> s(c);
+    const ParticleSet<2>& buffer = s.walls()[1];
+    const auto& m = buffer.scalar("mass");
+    const auto& phi = buffer.scalar("liquidFraction");
+    std::size_t top = 0;
+    for (std::size_t i = 0; i < buffer.size(); ++i)
+        if (buffer.position()[i][1] > buffer.position()[top][1]) top = i;
+    for (std::size_t i = 0; i < buffer.size(); ++i) {
+        EXPECT_EQ(phi[i], 1.0) << "buffer particle at y = " << buffer.position()[i][1];
+        EXPECT_NEAR(m[i], m[top], 1e-3 * m[top])
+            << "buffer particle at y = " << buffer.position()[i][1];
+    }
+    const auto& inlet = dynamic_cast<const Inlet&>(s.condition(1));
+    while (inlet.insertedCount() < 8) s.advance(1e-3);
+    EXPECT_NEAR(inlet.insertedMass() / static_cast<double>(inlet.insertedCount()), m[top],
+                1e-3 * m[top]);
+}

@@ -107,7 +107,7 @@ template <int D> std::vector<FieldSpec> TwoFluidMixture<D>::wallFields() const {
 /// holds the soil and lets the water through does not).
 template <int D> bool TwoFluidMixture<D>::mixtureWall(const CoupledState<D>& s, std::size_t w) {
     const auto& on = s.wallInteraction[w].actsOn;
-    return on[s.fluidSet] && on[s.solidSet];
+    return on[s.fluidSet] && on[s.solidSet] && s.wallInteraction[w].standsForMixture;
 }
 
 template <int D> template <class F> void TwoFluidMixture<D>::periodicOrNot(F&& f) const {
