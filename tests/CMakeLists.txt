@@ -22,7 +22,7 @@ file(GLOB REGRESSION_SOURCES CONFIGURE_DEPENDS regression/*.cpp)
 tfsph_test(tfsphRegressionTests regression ${REGRESSION_SOURCES})
 
 foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCollapse2D cohesiveCut2D
-        saturatedColumn2D submergedCollapse2D)
+        saturatedColumn2D submergedCollapse2D wallJetScour2D impingingJet2D impingingJet3D)
   add_test(NAME tutorialSmoke.${tutorial}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialSmoke.sh
             $<TARGET_FILE:tfsphSolver> $<TARGET_FILE:tfsphCheckCase>
@@ -48,7 +48,8 @@ add_test(NAME tutorialCopy.install
 set_tests_properties(tutorialCopy.install PROPERTIES LABELS regression
   FIXTURES_SETUP tutorialCopyPrefix)
 foreach(tutorial damBreak2D damBreak3D hydrostaticTank2D poiseuille2D granularCollapse2D
-        cohesiveCut2D saturatedColumn2D submergedCollapse2D pluginEOS pluginDrag)
+        cohesiveCut2D saturatedColumn2D submergedCollapse2D wallJetScour2D impingingJet2D
+        impingingJet3D pluginEOS pluginDrag)
   add_test(NAME tutorialCopy.${tutorial}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/tutorialCopy.sh run
             ${TFSPH_TEST_SCRATCH}/tutorialCopy/prefix ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
@@ -61,7 +62,8 @@ endforeach()
 # sets TFSPH_PARAVIEW=1: without it these tests report themselves skipped). The first run makes
 # the cached Debian root with ParaView (debootstrap, several minutes; tests/paraview).
 set(TFSPH_PARAVIEW_TUTORIALS damBreak2D damBreak3D hydrostaticTank2D poiseuille2D
-    granularCollapse2D cohesiveCut2D saturatedColumn2D submergedCollapse2D pluginEOS)
+    granularCollapse2D cohesiveCut2D saturatedColumn2D submergedCollapse2D wallJetScour2D
+    impingingJet2D impingingJet3D pluginEOS)
 add_test(NAME paraview.binary
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraviewTest.sh $<TARGET_FILE:tfsphSolver>
           ${PROJECT_SOURCE_DIR} ${TFSPH_TEST_SCRATCH}/paraview/binary binary readable

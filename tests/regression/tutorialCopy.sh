@@ -17,7 +17,7 @@ case $mode in
         rm -rf "$prefix" && mkdir -p "$(dirname "$prefix")"
         cmake --install "$build" --prefix "$prefix" > "$prefix.install.log"
         for f in etc/tfsphSetup.sh etc/RunFunctions etc/tfsphInstallDirs.sh python/tfsphCase.py \
-            python/surgeFrontPlot.py data/damBreak_MartinMoyce1952_n2.csv tutorials/damBreak2D/Allrun; do
+            python/surgeFrontPlot.py python/scourPlot.py data/damBreak_MartinMoyce1952_n2.csv tutorials/damBreak2D/Allrun; do
             test -f "$prefix/share/tfsph/$f" || { echo "not installed: share/tfsph/$f" >&2; exit 1; }
         done
         echo "installed into $prefix"

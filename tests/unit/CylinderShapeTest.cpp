@@ -55,6 +55,14 @@ TEST(CylinderShape, ATubeLeavesItsBoreEmpty) {
     }
 }
 
+TEST(CylinderShape, AClipBoxKeepsTheHalfOnOneSideOfAMirror) {
+    const auto whole = cylinder<3>("base: [0, 0, 0], axis: [0, 0, 0.1], radius: 0.1");
+    const auto half = cylinder<3>("base: [0, 0, 0], axis: [0, 0, 0.1], radius: 0.1, clip: {min: "
+                                  "[-1, 0, -1], max: [1, 1, 1]}");
+    EXPECT_EQ(2 * half.size(), whole.size()) << "the lattice is symmetric about y = 0";
+    for (const auto& x : half) EXPECT_GT(x[1], 0.0);
+}
+
 TEST(CylinderShape, AnInclinedAxisKeepsTheRadius) {
     const auto pts = cylinder<3>("base: [0, 0, 0], axis: [0.2, 0.2, 0], radius: 0.1");
     const Vec<3> a = Vec<3>(1, 1, 0).normalized();
@@ -78,4 +86,11 @@ TEST(CylinderShape, BadKeysAndTwoDimensionsAreRefused) {
     refused([] { cylinder<3>("base: [0, 0, 0], axis: [0, 0, 1], radius: 0.1, innerRadius: 0.1"); },
             "less than radius");
     refused([] { cylinder<3>("base: [0, 0, 0], axis: [0, 0, 1], radius: -1"); }, "radius");
+    refused(
+        [] {
+            cylinder<3>(
+                "base: [0, 0, 0], axis: [0, 0, 1], radius: 1, clip: {min: [0, 0, 0], max: [1, "
+                "0, 1]}");
+        },
+        "must exceed min");
 }

@@ -17,6 +17,13 @@ template <int D> CylinderShape<D>::CylinderShape(const Dictionary& dict) {
         dict.fail("axis", "the axis (from the centre of one end to the other's) must not be zero");
     if (!(innerRadius_ < radius_))
         dict.fail("innerRadius", fmt::format("must be less than radius ({:.6g} m)", radius_));
+    if (!dict.has("clip")) return;
+    const Dictionary clip = dict.sub("clip");
+    clipped_ = true;
+    clipLo_ = clip.getVec<D>("min");
+    clipHi_ = clip.getVec<D>("max");
+    for (int d = 0; d < D; ++d)
+        if (!(clipHi_[d] > clipLo_[d])) clip.fail("max", "each component of max must exceed min");
 }
 
 template <int D> std::vector<Vec<D>> CylinderShape<D>::generate(const ShapeContext& ctx) const {
@@ -35,9 +42,16 @@ template <int D> std::vector<Vec<D>> CylinderShape<D>::generate(const ShapeConte
     for (const auto& x : latticeIn<D>(lo, hi, ctx.dx)) {
         const double s = (x - base_).dot(a);
         const double r = (x - base_ - s * a).norm();
-        if (s > 0 && s < length && r >= innerRadius_ && r < radius_) out.push_back(x);
+        if (s > 0 && s < length && r >= innerRadius_ && r < radius_ && inClip(x)) out.push_back(x);
     }
     return out;
+}
+
+template <int D> bool CylinderShape<D>::inClip(const Vec<D>& x) const {
+    if (!clipped_) return true;
+    for (int d = 0; d < D; ++d)
+        if (x[d] < clipLo_[d] || x[d] > clipHi_[d]) return false;
+    return true;
 }
 
 template class CylinderShape<2>;

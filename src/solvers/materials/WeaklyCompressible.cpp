@@ -68,38 +68,49 @@ template <int D> void WeaklyCompressible<D>::shift(PhaseState<D>& s, double dt) 
     const auto& m = s.set.scalar("mass");
     const auto& rho = s.set.scalar("density");
     const KernelTable& kernel = *scene_.kernel;
-    const PeriodicImage<D, true> image(*scene_.grid);
     double w0 = 0.0, f0 = 0.0;
     kernel.eval(0.0, w0, f0);
     const auto n = static_cast<std::ptrdiff_t>(x.size());
-    shiftingSums_.assign(x.size(), ShiftingSums{});
+    shiftingSums_.resize(x.size());
     shiftingSpeed_.resize(x.size());
     double maxSpeed = 0.0;
+    bool periodic = false;
+    for (int d = 0; d < D; ++d) periodic = periodic || scene_.grid->periodic(d);
+    withBool(periodic, [&](auto per) {
+        const PeriodicImage<D, decltype(per)::value> image(*scene_.grid);
+        const double radius2 = kernel.radius2();
 #pragma omp parallel for schedule(static) reduction(max : maxSpeed)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        ShiftingSums& sum = shiftingSums_[i];
-        for (const Source& src : sources)
-            for (std::size_t t = 0; t < src.list->size(i); ++t) {
-                const std::uint32_t j = src.list->begin(i)[t];
-                const Vec<D> r = image(x[i], src.x[j]);
-                const double r2 = r.squaredNorm();
-                if (r2 >= kernel.radius2() || r2 == 0.0) continue;
-                double w, f;
-                kernel.eval(r2, w, f);
-                const double dist = std::sqrt(r2), volume = src.m[j] / src.rho[j];
-                for (int d = 0; d < D; ++d) {
-                    sum.inverseSquare[d] += src.m[j] * r[d] / (r2 * dist);
-                    sum.gradC[d] += volume * f * r[d];
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            // Summed in registers, stored once: the sources' arrays might alias the sums.
+            ShiftingSums sum;
+            const Vec<D> xi = x[i];
+            for (const Source& src : sources) {
+                const std::uint32_t* j = src.list->begin(static_cast<std::size_t>(i));
+                const std::uint32_t* end = j + src.list->size(static_cast<std::size_t>(i));
+                for (; j != end; ++j) {
+                    const Vec<D> r = image(xi, src.x[*j]);
+                    const double r2 = r.squaredNorm();
+                    if (r2 >= radius2 || r2 == 0.0) continue;
+                    double w, f;
+                    kernel.eval(r2, w, f);
+                    const double dist = std::sqrt(r2), volume = src.m[*j] / src.rho[*j];
+                    const double inverseCube = src.m[*j] / (r2 * dist);
+                    for (int d = 0; d < D; ++d) {
+                        sum.inverseSquare[d] += inverseCube * r[d];
+                        sum.gradC[d] += volume * f * r[d];
+                    }
+                    sum.distance += dist;
+                    sum.count += 1.0;
+                    sum.mass += src.m[*j];
+                    sum.concentration += volume * w;
                 }
-                sum.distance += dist;
-                sum.count += 1.0;
-                sum.mass += src.m[j];
-                sum.concentration += volume * w;
             }
-        sum.concentration += m[i] / rho[i] * w0;
-        shiftingSpeed_[i] = v[i].norm();
-        maxSpeed = std::max(maxSpeed, shiftingSpeed_[i]);
-    }
+            sum.concentration += m[i] / rho[i] * w0;
+            shiftingSums_[i] = sum;
+            shiftingSpeed_[i] = v[i].norm();
+            maxSpeed = std::max(maxSpeed, shiftingSpeed_[i]);
+        }
+    });
     shiftingDisplacement_.assign(D * x.size(), 0.0);
     const ShiftingContext context{kernel.h(), scene_.dx, dt, maxSpeed, D};
     shifting_->displacements(shiftingSums_.data(), shiftingSpeed_.data(), x.size(), context,

@@ -1,0 +1,299 @@
+#!/usr/bin/python3
+"""The seed paper's parameter study of the plane impinging jet (Figs. 16-23), run on
+tutorials/impingingJet2D.
+
+    benchmarks/jets/study.py [--end-time 1.0] [--dx 0.005] [--jobs 2] [--threads 1]
+                             [--groups speed,width,height,flux,cohesion,packing]
+                             [--build build] [--out benchmarks/results/jets/study]
+
+Each run is a copy of the tutorial (the half tank against its mirror, loose soil, E = 1 MPa)
+with the nozzle's width D_j, its exit's height H_j above the soil, the jet's speed V_j, the
+soil's cohesion c and its packing set; the geometry is written for D_j and H_j (and checked to
+be the tutorial's own for D_j = 0.02 m, H_j = 0.1 m). Runs go JOBS at a time, THREADS threads
+each; tfsphScourProfile measures each run's crater per write time. Groups and the trend the
+paper reports:
+
+  speed     V_j = 0.74, 1, 1.5, 2 m/s (D_j 0.02, H_j 0.1; Figs. 16-17): deeper for faster jets
+  width     D_j = 0.02, 0.04 m (V_j 1, H_j 0.1; Fig. 18): a wider nozzle, a wider crater
+  height    H_j = 0.05, 0.1, 0.15 m (D_j 0.02, V_j 1; Fig. 19): deeper for a lower nozzle
+  flux      Q = V_j D_j = 0.02 m^2/s as (D_j 0.02, V_j 1) and (0.04, 0.5) (Fig. 20): the smaller,
+            faster jet digs deeper
+  cohesion  c = 0, 5, 10, 25 kPa (D_j 0.02, V_j 1; Fig. 21): smaller craters for larger c
+  packing   loose (phi_s0 0.55) and dense (0.60) (D_j 0.04, V_j 1; Figs. 22-23): dense shallower
+            and narrower; the soil's excess pore pressure under the jet (x < D_j, the top 0.03 m
+            of the bed there) negative in the dense bed, positive in the loose one
+
+The metric is each run's crater at the last write time: the depth at the axis and the width at
+the initial level (whole crater). Writes <out>.csv (every run's crater per write time),
+<out>.md (the trends: the paper's, the runs' numbers and whether they show it) and
+<out>_<group>.png (depth and width against time).
+"""
+import argparse
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import matplotlib
+import numpy as np
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+TUTORIAL = ROOT / "tutorials" / "impingingJet2D"
+SOIL_TOP, LEVEL, TANK = 0.1, 0.3, 0.3  # [m] the bed's surface, the water level, the half width
+PACKINGS = {"loose": ("0.55", "1485"), "dense": ("0.60", "1620")}  # phi0, rho0 = phi0 x 2700
+
+
+class Run:
+    def __init__(self, vj=1.0, dj=0.02, hj=0.1, cohesion=0.0, packing="loose"):
+        self.vj, self.dj, self.hj, self.cohesion, self.packing = vj, dj, hj, cohesion, packing
+
+    @property
+    def name(self):
+        return (f"V{self.vj:g}_D{self.dj:g}_H{self.hj:g}_c{self.cohesion / 1e3:g}k_"
+                f"{self.packing}")
+
+
+GROUPS = {
+    "speed": ("V_j [m/s]", lambda r: r.vj, [Run(vj=v) for v in (0.74, 1.0, 1.5, 2.0)]),
+    "width": ("D_j [m]", lambda r: r.dj, [Run(dj=d) for d in (0.02, 0.04)]),
+    "height": ("H_j [m]", lambda r: r.hj, [Run(hj=h) for h in (0.05, 0.1, 0.15)]),
+    "flux": ("D_j [m] at Q = 0.02 m^2/s", lambda r: r.dj, [Run(), Run(vj=0.5, dj=0.04)]),
+    "cohesion": ("c [kPa]", lambda r: r.cohesion / 1e3,
+                 [Run(cohesion=c) for c in (0.0, 5e3, 10e3, 25e3)]),
+    "packing": ("packing", lambda r: r.packing,
+                [Run(dj=0.04, packing=p) for p in ("loose", "dense")]),
+}
+
+
+def geometry(dx, dj, hj):
+    """constant/geometry of the half tank for a nozzle D_j wide with its exit H_j above the soil:
+    the buffer 4 rows long across the mirror, pipe walls 0.01 m thick up to 0.36 m."""
+    w, exit_y = dj / 2, SOIL_TOP + hj
+    pipe = 0.01  # [m] the tutorial's pipe walls
+    return (f"dimension: 2\nparticleSpacing: {dx:g}\n"
+            "domain: {min: [-0.08, -0.03], max: [0.33, 0.42]}\n"
+            "blocks:\n"
+            f"  - {{name: water, phase: water, shape: box, min: [0, 0], max: [0.3, {exit_y:g}], "
+            "hydrostatic: true}\n"
+            f"  - {{name: waterBesideNozzle, phase: water, shape: box, min: [{w + pipe:g}, "
+            f"{exit_y:g}], max: [0.3, 0.3], hydrostatic: true}}\n"
+            "  - {name: bed, phase: soil, shape: box, min: [0, 0], max: [0.3, 0.1], "
+            "geostatic: {K0: 0.66}}\n"
+            "walls:\n"
+            "  - {name: tank, shape: tank, min: [-0.05, 0], max: [0.3, 0.38], open: [yMax]}\n"
+            f"  - {{name: pipe, shape: box, min: [{w:g}, {exit_y:g}], max: [{w + pipe:g}, 0.36]}}\n"
+            f"  - {{name: pipeImage, shape: box, min: [{-w - pipe:g}, {exit_y:g}], "
+            f"max: [{-w:g}, 0.36]}}\n"
+            f"  - {{name: nozzle, shape: box, min: [{-w:g}, {exit_y:g}], "
+            f"max: [{w:g}, {exit_y + 4 * dx:g}]}}\n")
+
+
+def data_lines(text):
+    """The lines of a dictionary without comments and blanks, spaces collapsed."""
+    out = []
+    for line in text.splitlines():
+        line = re.sub(r"\s+#.*$|^#.*$", "", line).strip()
+        if line:
+            out.append(re.sub(r"\s+", " ", line))
+    return out
+
+
+def check_geometry():
+    """The generated geometry of the tutorial's own nozzle is the tutorial's."""
+    ours = data_lines(geometry(0.005, 0.02, 0.1))
+    theirs = data_lines((TUTORIAL / "constant" / "geometry").read_text())
+    if ours != theirs:
+        sys.exit("benchmarks/jets/study.py: its geometry for D_j 0.02, H_j 0.1 differs from "
+                 f"{TUTORIAL}/constant/geometry; update geometry():\n"
+                 + "\n".join(f"  ours:   {a}\n  theirs: {b}" for a, b in zip(ours, theirs) if a != b))
+
+
+def substitute(path, pattern, value):
+    text = path.read_text()
+    text, n = re.subn(pattern, value, text, count=1, flags=re.M)
+    if n != 1:
+        sys.exit(f"{path}: no match for '{pattern}'; update benchmarks/jets/study.py")
+    path.write_text(text)
+
+
+def make_case(dst, run, dx, end_time, write_interval):
+    shutil.rmtree(dst, ignore_errors=True)
+    for sub in ("system", "constant"):
+        shutil.copytree(TUTORIAL / sub, dst / sub)
+    (dst / "constant" / "geometry").write_text(geometry(dx, run.dj, run.hj))
+    bcs = dst / "constant" / "boundaryConditions"
+    substitute(bcs, r"speed: 0\.74", f"speed: {run.vj:g}")
+    substitute(bcs, r"point: \[0, 0\.2\]", f"point: [0, {SOIL_TOP + run.hj:g}]")
+    props = dst / "constant" / "phaseProperties"
+    phi0, rho0 = PACKINGS[run.packing]
+    substitute(props, r"^(\s+phi0:) 0\.55\b", rf"\g<1> {phi0}")
+    substitute(props, r"^(\s+rho0:) 1485\b", rf"\g<1> {rho0}")
+    substitute(props, r"frictionAngle: 20\}", f"frictionAngle: 20, cohesion: {run.cohesion:g}}}")
+    control = dst / "system" / "controlDict"
+    substitute(control, r"^endTime:.*$", f"endTime: {end_time:g}")
+    substitute(control, r"^writeInterval:.*$", f"writeInterval: {write_interval:g}")
+
+
+def execute(args, run):
+    case = args.runs / run.name
+    make_case(case, run, args.dx, args.end_time, args.write_interval)
+    env = dict(os.environ, OMP_NUM_THREADS=str(args.threads))
+    with open(case / "stdout.tfsphSolver", "w") as out:
+        subprocess.run([str(args.bindir / "tfsphSolver"), "-case", str(case), "-quiet"], env=env,
+                       stdout=out, stderr=subprocess.STDOUT, check=True)
+    subprocess.run([str(args.bindir / "tfsphScourProfile"), "--case", str(case), "--quiet",
+                    "--axis", "0", "--from", "0", "--to", repr(TANK)], env=env, check=True)
+    rows = list(csv.DictReader(open(case / "postProcessing" / "scour.csv")))
+    end = re.search(r"End: t = (\S+) s after (\d+) steps in (\S+) s wall",
+                    (case / "log.tfsphSolver").read_text())
+    return {"rows": rows, "wall_s": float(end.group(3)), "steps": int(end.group(2)),
+            "excess": excess_pore_pressure(args, case, run)}
+
+
+def excess_pore_pressure(args, case, run):
+    """Mean porePressure - rho_w g (D_w - y) of the soil under the jet at the last write time."""
+    out = case / "postProcessing" / "soil_last.csv"
+    subprocess.run([str(args.bindir / "tfsphToCsv"), "-case", str(case), "--block", "soil",
+                    "--output", str(out)], check=True, stdout=subprocess.DEVNULL)
+    d = np.genfromtxt(out, delimiter=",", names=True)
+    column = d["x"] < run.dj
+    under = column & (d["y"] > d["y"][column].max() - 0.03)
+    return float((d["porePressure"] - 1000.0 * 9.81 * (LEVEL - d["y"]))[under].mean())
+
+
+def last(result, key):
+    return float(result["rows"][-1][key])
+
+
+def trends(results):
+    """(group, the paper's trend, the runs' numbers, shown) per group run."""
+    depth = {k: last(v, "axisDepth") for k, v in results.items()}
+    width = {k: last(v, "width") for k, v in results.items()}
+
+    def mm(names, d=depth):
+        return ", ".join(f"{1e3 * d[n]:.1f}" for n in names)
+
+    def falling(names, d=depth):
+        return all(d[a] > d[b] for a, b in zip(names, names[1:]))
+
+    out = []
+    g = lambda name: [r.name for r in GROUPS[name][2]]  # noqa: E731
+    if all(n in results for n in g("speed")):
+        n = g("speed")
+        out.append(("speed", "deeper for faster jets (Figs. 16-17)",
+                    f"axis depth {mm(n)} mm for V_j 0.74, 1, 1.5, 2 m/s", falling(n[::-1])))
+    if all(n in results for n in g("width")):
+        n = g("width")
+        out.append(("width", "a wider nozzle, a wider crater (Fig. 18)",
+                    f"width {mm(n, width)} mm for D_j 0.02, 0.04 m", width[n[1]] > width[n[0]]))
+    if all(n in results for n in g("height")):
+        n = g("height")
+        out.append(("height", "deeper for a lower nozzle (Fig. 19)",
+                    f"axis depth {mm(n)} mm for H_j 0.05, 0.1, 0.15 m", falling(n)))
+    if all(n in results for n in g("flux")):
+        n = g("flux")
+        out.append(("flux", "at equal Q the smaller, faster jet digs deeper (Fig. 20)",
+                    f"axis depth {mm(n)} mm for (D_j 0.02, V_j 1), (0.04, 0.5)", falling(n)))
+    if all(n in results for n in g("cohesion")):
+        n = g("cohesion")
+        out.append(("cohesion", "smaller craters for larger cohesion (Fig. 21)",
+                    f"axis depth {mm(n)} mm for c 0, 5, 10, 25 kPa",
+                    all(depth[a] >= depth[b] for a, b in zip(n, n[1:])) and depth[n[0]] > depth[n[-1]]))
+    if all(n in results for n in g("packing")):
+        loose, dense = g("packing")
+        pl, pd = results[loose]["excess"], results[dense]["excess"]
+        out.append(("packing", "dense shallower and narrower (Fig. 22)",
+                    f"axis depth {mm([loose, dense])} mm, width {mm([loose, dense], width)} mm "
+                    "(loose, dense)",
+                    depth[dense] < depth[loose] and width[dense] < width[loose]))
+        out.append(("packing", "excess pore pressure under the jet: dense negative, loose "
+                    "positive (Fig. 23)", f"{pl:+.0f} Pa loose, {pd:+.0f} Pa dense", pd < 0 < pl))
+    return out
+
+
+def plot(args, results):
+    for group, (label, value, runs) in GROUPS.items():
+        runs = [r for r in runs if r.name in results]
+        if not runs:
+            continue
+        fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+        for r in runs:
+            rows = results[r.name]["rows"]
+            t = [float(x["t"]) for x in rows]
+            ax[0].plot(t, [1e3 * float(x["axisDepth"]) for x in rows], "o-", ms=2,
+                       label=f"{label} {value(r)}")
+            ax[1].plot(t, [1e3 * float(x["width"]) for x in rows], "o-", ms=2,
+                       label=f"{label} {value(r)}")
+        ax[0].set(xlabel="t [s]", ylabel="crater depth at the axis [mm]")
+        ax[1].set(xlabel="t [s]", ylabel="crater width at the initial level [mm]")
+        for a in ax:
+            a.grid(alpha=0.3)
+            a.legend(fontsize=7)
+        fig.suptitle(f"impinging jet, {group} (dx {args.dx:g} m, to {args.end_time:g} s)")
+        fig.tight_layout()
+        fig.savefig(f"{args.out}_{group}.png", dpi=120)
+        plt.close(fig)
+
+
+def write(args, results):
+    with open(f"{args.out}.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["run", "t", "axisDepth", "maxDepth", "width", "crestHeight", "crestAt",
+                    "wall_s", "excessPorePressureEnd"])
+        for name, res in sorted(results.items()):
+            for row in res["rows"]:
+                w.writerow([name, row["t"], row["axisDepth"], row["maxDepth"], row["width"],
+                            row["crestHeight"], row["crestAt"], res["wall_s"], res["excess"]])
+    lines = [f"# Impinging jet parameter study (dx {args.dx:g} m, to {args.end_time:g} s, "
+             f"{args.threads} thread(s) per run)", "",
+             "| group | the paper | this study | shown |", "|---|---|---|---|"]
+    for group, paper, numbers, shown in trends(results):
+        lines.append(f"| {group} | {paper} | {numbers} | {'yes' if shown else 'no'} |")
+    lines += ["", "| run | wall [s] | steps | axis depth [mm] | width [mm] | excess pore pressure "
+              "[Pa] |", "|---|---:|---:|---:|---:|---:|"]
+    for name, res in sorted(results.items()):
+        lines.append(f"| {name} | {res['wall_s']:.0f} | {res['steps']} | "
+                     f"{1e3 * last(res, 'axisDepth'):.1f} | {1e3 * last(res, 'width'):.0f} | "
+                     f"{res['excess']:+.0f} |")
+    Path(f"{args.out}.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--end-time", type=float, default=1.0)
+    ap.add_argument("--write-interval", type=float, default=0.05)
+    ap.add_argument("--dx", type=float, default=0.005)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--groups", default=",".join(GROUPS))
+    ap.add_argument("--build", default=str(ROOT / "build"))
+    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "jets" / "study"))
+    args = ap.parse_args()
+    args.bindir = Path(args.build) / "applications"
+    args.runs = ROOT / "benchmarks" / "runs" / "jets"
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    check_geometry()
+    runs = {}
+    for group in args.groups.split(","):
+        if group not in GROUPS:
+            sys.exit(f"--groups: unknown group '{group}'; allowed: {', '.join(GROUPS)}")
+        for r in GROUPS[group][2]:
+            runs[r.name] = r
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = {name: pool.submit(execute, args, r) for name, r in runs.items()}
+        results = {name: f.result() for name, f in futures.items()}
+    write(args, results)
+    plot(args, results)
+
+
+if __name__ == "__main__":
+    main()

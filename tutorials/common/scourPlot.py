@@ -1,0 +1,106 @@
+"""Helpers shared by the jet tutorials' plot scripts: run tfsphScourProfile on a case and read
+what it writes (postProcessing/scour.csv and scourProfile_<t>.csv), the scour hole's
+characteristic length x_d of the seed paper's Fig. 8, and the figure of the profiles, the depths
+against time and the dimensionless profiles."""
+import glob
+import os
+import subprocess
+
+import numpy as np
+
+from tfsphCase import app
+
+
+def run_scour_profile(case, axis, start, end):
+    """tfsphScourProfile on `case` (2D: profile along x from `start` to `end`, jet at `axis`)."""
+    subprocess.run([app("tfsphScourProfile", case), "--case", case, "--quiet", "--axis", repr(axis),
+                    "--from", repr(start), "--to", repr(end)], check=True)
+
+
+def read_scour(pp):
+    """postProcessing/scour.csv as a structured array (t, axisDepth, maxDepth, maxDepthAt, width,
+    crestHeight, crestAt)."""
+    return np.atleast_1d(np.genfromtxt(os.path.join(pp, "scour.csv"), delimiter=",", names=True))
+
+
+def read_profiles(pp):
+    """{t: (x, surface, depth)} of every postProcessing/scourProfile_<t>.csv."""
+    out = {}
+    for path in glob.glob(os.path.join(pp, "scourProfile_*.csv")):
+        t = float(os.path.basename(path)[len("scourProfile_"):-len(".csv")])
+        d = np.genfromtxt(path, delimiter=",", names=True)
+        out[t] = (d[d.dtype.names[0]], d["surface"], d["depth"])
+    return dict(sorted(out.items()))
+
+
+def half_depth_distance(x, depth, axis):
+    """x_d of Fig. 8: the distance from the jet (`axis`) to where the depth, past its largest,
+    falls to half of it (linear between columns); None without a hole."""
+    beyond = x >= axis
+    x, depth = x[beyond], depth[beyond]
+    if len(depth) == 0 or depth.max() <= 0:
+        return None
+    k = int(np.argmax(depth))
+    half = 0.5 * depth[k]
+    for j in range(k + 1, len(depth)):
+        if depth[j] <= half:
+            f = (depth[j - 1] - half) / (depth[j - 1] - depth[j])
+            return x[j - 1] + f * (x[j] - x[j - 1]) - axis
+    return None
+
+
+def dimensionless(profiles, axis, times):
+    """{t: (x/x_d, eps/eps_m)} of the profiles at `times` with a hole (Fig. 8)."""
+    out = {}
+    for t in times:
+        x, _, depth = profiles[t]
+        xd = half_depth_distance(x, depth, axis)
+        if xd is not None and xd > 0:
+            out[t] = ((x - axis) / xd, depth / depth.max())
+    return out
+
+
+def similarity_spread(shapes, upto=2.0, points=41):
+    """The largest spread (max - min) of eps/eps_m over the shapes at x/x_d in [0, upto]: 0 for
+    self-similar profiles."""
+    grid = np.linspace(0.0, upto, points)
+    values = np.array([np.interp(grid, xi, e) for xi, e in shapes.values()])
+    return float((values.max(axis=0) - values.min(axis=0)).max())
+
+
+def plot(path, title, profiles, scour, axis, shapes, equilibrium=None, xlabel="x [m]"):
+    """Three panels: the soil surface at the write times of `shapes` (and the first), the depths
+    against time (eps_m, the depth at the axis, the dune crest; `equilibrium` a horizontal line
+    with its label), and the dimensionless profiles eps/eps_m against x/x_d."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    first = next(iter(profiles))
+    x0, s0, _ = profiles[first]
+    ax[0].plot(x0, s0, "k--", lw=1, label=f"t = {first:g} s")
+    for t in shapes:
+        x, s, _ = profiles[t]
+        ax[0].plot(x, s, lw=1.2, label=f"t = {t:g} s")
+    ax[0].set(xlabel=xlabel, ylabel="soil surface [m]", title="scour profiles")
+    ax[0].legend(fontsize=7)
+    ax[1].plot(scour["t"], scour["maxDepth"], "o-", ms=3, label=r"$\epsilon_m$")
+    ax[1].plot(scour["t"], scour["axisDepth"], "s-", ms=3, label="depth at the jet's axis")
+    ax[1].plot(scour["t"], scour["crestHeight"], "^-", ms=3, label=r"dune crest $\Delta\epsilon$")
+    if equilibrium is not None:
+        ax[1].axhline(equilibrium[0], color="r", ls=":", label=equilibrium[1])
+    ax[1].set(xlabel="t [s]", ylabel="[m]", title="depths against time")
+    ax[1].legend(fontsize=7)
+    for t, (xi, e) in shapes.items():
+        ax[2].plot(xi, e, lw=1.2, label=f"t = {t:g} s")
+    ax[2].set(xlabel=r"$x / x_d$", ylabel=r"$\epsilon / \epsilon_m$", xlim=(0, 4),
+              title="dimensionless profiles (Fig. 8)")
+    ax[2].invert_yaxis()
+    ax[2].legend(fontsize=7)
+    fig.suptitle(title)
+    fig.tight_layout()
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=120)
+    os.replace(tmp, path)

@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Plane impinging jet excavation: the crater against time.
+
+Runs tfsphScourProfile on this case (the soil surface per write time, columns 2 dx wide along x
+from the jet's axis at x = 0, the mirror plane) and plots postProcessing/scour.png: the soil
+surface at the write times, the depth at the axis, the largest depth eps_m and the dune crest
+against time, and the dimensionless profiles eps/eps_m against x/x_d (the seed paper's Fig. 8).
+
+Reference: the seed paper's Figs. 14-16 (V_j = 0.74 m/s, D_j = 0.02 m, H_j = 0.1 m, loose
+soil): the jet digs a crater under its axis that deepens fast during the first seconds, with a
+dune on either side. Metric and tolerance: at the last write time the crater is deepest at the
+axis (within two columns), at least one particle spacing deep, deeper than at half the run,
+and a dune stands beyond it (crest above the initial level, farther from the axis than the
+deepest point). Exit status 1 if one fails.
+"""
+import os
+import sys
+
+import numpy as np
+
+try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
+    from scourPlot import dimensionless, plot, read_profiles, read_scour, run_scour_profile
+    from tfsphCase import case_from_args, number
+except ModuleNotFoundError:
+    sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
+             "etc/tfsphSetup.sh of the tfsph source tree, or <prefix>/share/tfsph/etc/tfsphSetup.sh")
+
+AXIS, END = 0.0, 0.3  # [m] the jet's axis (the mirror plane) and the tank's right wall
+
+
+def main():
+    case, name, pp = case_from_args(__doc__, os.path.dirname(os.path.abspath(__file__)))
+    dx = number(open(os.path.join(case, "constant/geometry")).read(), "particleSpacing")
+    run_scour_profile(case, AXIS, AXIS, END)
+    scour, profiles = read_scour(pp), read_profiles(pp)
+    last = scour[-1]
+    half = scour[np.searchsorted(scour["t"], 0.5 * last["t"])]
+    later = list(profiles)[1:]
+    times = sorted({later[round(k * (len(later) - 1) / 4)] for k in range(5)}) if later else []
+    shapes = dimensionless(profiles, AXIS, times)
+    plot(os.path.join(pp, "scour.png"),
+         f"{name}: plane impinging jet, V_j 0.74 m/s, D_j 0.02 m, H_j 0.1 m (dx {dx:g} m)",
+         profiles, scour, AXIS, shapes)
+    checks = [
+        ("deepest at the axis", abs(last["maxDepthAt"] - AXIS) <= 4 * dx + 1e-12,
+         f"eps_m at x = {last['maxDepthAt']:.3g} m"),
+        ("crater at least dx deep", last["axisDepth"] >= dx,
+         f"{1e3 * last['axisDepth']:.1f} mm at t = {last['t']:g} s"),
+        ("deepening", last["axisDepth"] > half["axisDepth"],
+         f"{1e3 * half['axisDepth']:.1f} mm at t = {half['t']:g} s"),
+        ("a dune beyond the crater",
+         last["crestHeight"] > 0 and last["crestAt"] > last["maxDepthAt"],
+         f"crest {1e3 * last['crestHeight']:.1f} mm at x = {last['crestAt']:.3g} m"),
+    ]
+    print(f"{name}: {len(scour)} write times to t = {last['t']:g} s; crater width at the "
+          f"initial level {1e3 * last['width']:.0f} mm (whole crater)")
+    for label, passed, value in checks:
+        print(f"  {label}: {value} {'PASS' if passed else 'FAIL'}")
+    print(f"  wrote {os.path.relpath(os.path.join(pp, 'scour.png'))}, postProcessing/scour.csv")
+    return 0 if all(c[1] for c in checks) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
