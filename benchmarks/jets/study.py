@@ -3,7 +3,7 @@
 tutorials/impingingJet2D.
 
     benchmarks/jets/study.py [--end-time 1.0] [--dx 0.005] [--jobs 2] [--threads 1]
-                             [--groups speed,width,height,flux,cohesion,packing]
+                             [--groups speed,width,height,flux,cohesion,packing] [--reuse]
                              [--build build] [--out benchmarks/results/jets/study]
 
 Each run is a copy of the tutorial (the half tank against its mirror, loose soil, E = 1 MPa)
@@ -18,7 +18,8 @@ paper reports:
   height    H_j = 0.05, 0.1, 0.15 m (D_j 0.02, V_j 1; Fig. 19): deeper for a lower nozzle
   flux      Q = V_j D_j = 0.02 m^2/s as (D_j 0.02, V_j 1) and (0.04, 0.5) (Fig. 20): the smaller,
             faster jet digs deeper
-  cohesion  c = 0, 5, 10, 25 kPa (D_j 0.02, V_j 1; Fig. 21): smaller craters for larger c
+  cohesion  c = 0, 0.5, 2, 5, 10, 25 kPa (D_j 0.02, V_j 1; Fig. 21): smaller craters for
+            larger c
   packing   loose (phi_s0 0.55) and dense (0.60) (D_j 0.04, V_j 1; Figs. 22-23): dense shallower
             and narrower; the soil's excess pore pressure under the jet (x < D_j, the top 0.03 m
             of the bed there) negative in the dense bed, positive in the loose one
@@ -49,6 +50,7 @@ ROOT = HERE.parent.parent
 TUTORIAL = ROOT / "tutorials" / "impingingJet2D"
 SOIL_TOP, LEVEL, TANK = 0.1, 0.3, 0.3  # [m] the bed's surface, the water level, the half width
 PACKINGS = {"loose": ("0.55", "1485"), "dense": ("0.60", "1620")}  # phi0, rho0 = phi0 x 2700
+RE_END = re.compile(r"End: t = (\S+) s after (\d+) steps in (\S+) s wall")
 
 
 class Run:
@@ -67,7 +69,7 @@ GROUPS = {
     "height": ("H_j [m]", lambda r: r.hj, [Run(hj=h) for h in (0.05, 0.1, 0.15)]),
     "flux": ("D_j [m] at Q = 0.02 m^2/s", lambda r: r.dj, [Run(), Run(vj=0.5, dj=0.04)]),
     "cohesion": ("c [kPa]", lambda r: r.cohesion / 1e3,
-                 [Run(cohesion=c) for c in (0.0, 5e3, 10e3, 25e3)]),
+                 [Run(cohesion=c) for c in (0.0, 0.5e3, 2e3, 5e3, 10e3, 25e3)]),
     "packing": ("packing", lambda r: r.packing,
                 [Run(dj=0.04, packing=p) for p in ("loose", "dense")]),
 }
@@ -142,18 +144,25 @@ def make_case(dst, run, dx, end_time, write_interval):
     substitute(control, r"^writeInterval:.*$", f"writeInterval: {write_interval:g}")
 
 
+def finished(case, end_time):
+    """Whether the run in `case` reached `end_time` (its log's End line)."""
+    log = case / "log.tfsphSolver"
+    end = RE_END.search(log.read_text()) if log.exists() else None
+    return end is not None and abs(float(end.group(1)) - end_time) < 1e-9
+
+
 def execute(args, run):
     case = args.runs / run.name
-    make_case(case, run, args.dx, args.end_time, args.write_interval)
     env = dict(os.environ, OMP_NUM_THREADS=str(args.threads))
-    with open(case / "stdout.tfsphSolver", "w") as out:
-        subprocess.run([str(args.bindir / "tfsphSolver"), "-case", str(case), "-quiet"], env=env,
-                       stdout=out, stderr=subprocess.STDOUT, check=True)
+    if not (args.reuse and finished(case, args.end_time)):
+        make_case(case, run, args.dx, args.end_time, args.write_interval)
+        with open(case / "stdout.tfsphSolver", "w") as out:
+            subprocess.run([str(args.bindir / "tfsphSolver"), "-case", str(case), "-quiet"],
+                           env=env, stdout=out, stderr=subprocess.STDOUT, check=True)
     subprocess.run([str(args.bindir / "tfsphScourProfile"), "--case", str(case), "--quiet",
                     "--axis", "0", "--from", "0", "--to", repr(TANK)], env=env, check=True)
     rows = list(csv.DictReader(open(case / "postProcessing" / "scour.csv")))
-    end = re.search(r"End: t = (\S+) s after (\d+) steps in (\S+) s wall",
-                    (case / "log.tfsphSolver").read_text())
+    end = RE_END.search((case / "log.tfsphSolver").read_text())
     return {"rows": rows, "wall_s": float(end.group(3)), "steps": int(end.group(2)),
             "excess": excess_pore_pressure(args, case, run)}
 
@@ -205,7 +214,7 @@ def trends(results):
     if all(n in results for n in g("cohesion")):
         n = g("cohesion")
         out.append(("cohesion", "smaller craters for larger cohesion (Fig. 21)",
-                    f"axis depth {mm(n)} mm for c 0, 5, 10, 25 kPa",
+                    f"axis depth {mm(n)} mm for c 0, 0.5, 2, 5, 10, 25 kPa",
                     all(depth[a] >= depth[b] for a, b in zip(n, n[1:])) and depth[n[0]] > depth[n[-1]]))
     if all(n in results for n in g("packing")):
         loose, dense = g("packing")
@@ -275,6 +284,9 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--groups", default=",".join(GROUPS))
+    ap.add_argument("--reuse", action="store_true",
+                    help="keep the runs already in benchmarks/runs/jets that reached --end-time "
+                         "(post-processing only)")
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "jets" / "study"))
     args = ap.parse_args()

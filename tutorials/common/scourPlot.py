@@ -1,7 +1,7 @@
 """Helpers shared by the jet tutorials' plot scripts: run tfsphScourProfile on a case and read
 what it writes (postProcessing/scour.csv and scourProfile_<t>.csv), the scour hole's
 characteristic length x_d of the seed paper's Fig. 8, and the figure of the profiles, the depths
-against time and the dimensionless profiles."""
+against time and the dimensionless profiles, and one figure per write time."""
 import glob
 import os
 import subprocess
@@ -68,6 +68,29 @@ def similarity_spread(shapes, upto=2.0, points=41):
     return float((values.max(axis=0) - values.min(axis=0)).max())
 
 
+def plot_each(pp, profiles, title, xlabel="x [m]"):
+    """postProcessing/scourProfile_<t>.png beside each profile's CSV: the soil surface at t
+    against the first write time's."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    first = next(iter(profiles))
+    x0, s0, _ = profiles[first]
+    for t, (x, s, _) in profiles.items():
+        fig, ax = plt.subplots(figsize=(6, 3.2))
+        ax.plot(x0, s0, "k--", lw=1, label=f"t = {first:g} s")
+        ax.plot(x, s, lw=1.4, label=f"t = {t:g} s")
+        ax.set(xlabel=xlabel, ylabel="soil surface [m]", title=f"{title}, t = {t:g} s")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        path = os.path.join(pp, f"scourProfile_{t:g}.png")
+        fig.savefig(path + ".tmp.png", dpi=100)
+        plt.close(fig)
+        os.replace(path + ".tmp.png", path)
+
+
 def plot(path, title, profiles, scour, axis, shapes, equilibrium=None, xlabel="x [m]"):
     """Three panels: the soil surface at the write times of `shapes` (and the first), the depths
     against time (eps_m, the depth at the axis, the dune crest; `equilibrium` a horizontal line
@@ -98,7 +121,8 @@ def plot(path, title, profiles, scour, axis, shapes, equilibrium=None, xlabel="x
     ax[2].set(xlabel=r"$x / x_d$", ylabel=r"$\epsilon / \epsilon_m$", xlim=(0, 4),
               title="dimensionless profiles (Fig. 8)")
     ax[2].invert_yaxis()
-    ax[2].legend(fontsize=7)
+    if shapes:
+        ax[2].legend(fontsize=7)
     fig.suptitle(title)
     fig.tight_layout()
     tmp = path + ".tmp.png"

@@ -6,12 +6,12 @@ from the jet's axis at x = 0, the mirror plane) and plots postProcessing/scour.p
 surface at the write times, the depth at the axis, the largest depth eps_m and the dune crest
 against time, and the dimensionless profiles eps/eps_m against x/x_d (the seed paper's Fig. 8).
 
-Reference: the seed paper's Figs. 14-16 (V_j = 0.74 m/s, D_j = 0.02 m, H_j = 0.1 m, loose
-soil): the jet digs a crater under its axis that deepens fast during the first seconds, with a
-dune on either side. Metric and tolerance: at the last write time the crater is deepest at the
-axis (within two columns), at least one particle spacing deep, deeper than at half the run,
-and a dune stands beyond it (crest above the initial level, farther from the axis than the
-deepest point). Exit status 1 if one fails.
+Reference: the seed paper's Figs. 14-16 (V_j = 0.74 m/s, D_j = 0.02 m, H_j = 0.1 m, loose soil):
+the jet digs a crater under its axis that deepens fast during the first seconds, with a dune on
+either side. Metric and tolerance: at the last write time the crater is deepest at the axis
+(within two columns), at least one particle spacing deep, deeper than at half the run, and a
+dune stands beyond it (crest at least 0.1 dx above the initial level, farther from the axis than
+the deepest point). Exit status 1 if one fails.
 """
 import os
 import sys
@@ -19,7 +19,7 @@ import sys
 import numpy as np
 
 try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
-    from scourPlot import dimensionless, plot, read_profiles, read_scour, run_scour_profile
+    from scourPlot import dimensionless, plot, plot_each, read_profiles, read_scour, run_scour_profile
     from tfsphCase import case_from_args, number
 except ModuleNotFoundError:
     sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
@@ -38,6 +38,7 @@ def main():
     later = list(profiles)[1:]
     times = sorted({later[round(k * (len(later) - 1) / 4)] for k in range(5)}) if later else []
     shapes = dimensionless(profiles, AXIS, times)
+    plot_each(pp, profiles, name, xlabel="x [m]")
     plot(os.path.join(pp, "scour.png"),
          f"{name}: plane impinging jet, V_j 0.74 m/s, D_j 0.02 m, H_j 0.1 m (dx {dx:g} m)",
          profiles, scour, AXIS, shapes)
@@ -49,7 +50,7 @@ def main():
         ("deepening", last["axisDepth"] > half["axisDepth"],
          f"{1e3 * half['axisDepth']:.1f} mm at t = {half['t']:g} s"),
         ("a dune beyond the crater",
-         last["crestHeight"] > 0 and last["crestAt"] > last["maxDepthAt"],
+         last["crestHeight"] >= 0.1 * dx and last["crestAt"] > last["maxDepthAt"],
          f"crest {1e3 * last['crestHeight']:.1f} mm at x = {last['crestAt']:.3g} m"),
     ]
     print(f"{name}: {len(scour)} write times to t = {last['t']:g} s; crater width at the "

@@ -11,8 +11,9 @@ half tank (0-60, 60-120, 120-180 degrees about the axis from +x), within 4 dx of
 Reference: impingingJet2D's crater (the seed paper's Figs. 14-16) about a round jet: deepest at
 the axis, a dune ring around it, the same in every direction. Metric and tolerance: at the last
 write time the crater is deepest within two rings of the axis, at least dx deep, deeper than at
-half the run, with a crest above the initial level beyond it; the depth within 4 dx of the
-axis differs between the sectors by at most 0.35 of its mean. Exit status 1 if one fails.
+half the run, with a crest at least 0.1 dx above the initial level beyond it; the depth within 4
+dx of the axis differs between the sectors by at most 0.35 of its mean. Exit status 1 if one
+fails.
 """
 import math
 import os
@@ -22,7 +23,7 @@ import sys
 import numpy as np
 
 try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
-    from scourPlot import dimensionless, plot, read_profiles, read_scour
+    from scourPlot import dimensionless, plot, plot_each, read_profiles, read_scour
     from tfsphCase import app, case_from_args, number, write_times
 except ModuleNotFoundError:
     sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
@@ -60,6 +61,7 @@ def main():
     half = scour[np.searchsorted(scour["t"], 0.5 * last["t"])]
     later = list(profiles)[1:]
     times = sorted({later[round(k * (len(later) - 1) / 4)] for k in range(5)}) if later else []
+    plot_each(pp, profiles, name, xlabel="r [m]")
     plot(os.path.join(pp, "scour.png"),
          f"{name}: round impinging jet, V_j 1 m/s, D_j 0.04 m, H_j 0.1 m (dx {dx:g} m)",
          profiles, scour, 0.0, dimensionless(profiles, 0.0, times), xlabel="r [m]")
@@ -74,7 +76,7 @@ def main():
         ("deepening", last["axisDepth"] > half["axisDepth"],
          f"{1e3 * half['axisDepth']:.1f} mm at t = {half['t']:g} s"),
         ("a dune ring beyond the crater",
-         last["crestHeight"] > 0 and last["crestAt"] > last["maxDepthAt"],
+         last["crestHeight"] >= 0.1 * dx and last["crestAt"] > last["maxDepthAt"],
          f"crest {1e3 * last['crestHeight']:.1f} mm at r = {last['crestAt']:.3g} m"),
         ("axisymmetric", spread <= 0.35,
          "depth near the axis by sector " + ", ".join(f"{1e3 * s:.1f}" for s in sectors)

@@ -11,11 +11,11 @@ fallen to eps_m / 2).
 
 Reference: the seed paper's Figs. 7-8 and Eq. 29. Metric and tolerance: at the last write time
 the hole is at least one particle spacing deep and deeper than at half the run, a dune stands
-downstream of its deepest point (crest above the initial level), eps_m stays below Eq. 29's
-equilibrium (the run's fraction of it is reported: how far from equilibrium it is), and the
-dimensionless profiles of the second half of the run agree within 0.35 of eps/eps_m over the
-hole's downstream flank, x/x_d in [0, 1] (self-similar, Fig. 8; the dune beyond it is not part of
-the similarity). Exit status 1 if one fails.
+downstream of its deepest point (crest at least 0.1 dx above the initial level), eps_m stays
+below Eq. 29's equilibrium (the run's fraction of it is reported: how far from equilibrium it
+is), and the dimensionless profiles of the second half of the run agree within 0.35 of eps/eps_m
+over the hole's downstream flank, x/x_d in [0, 1] (self-similar, Fig. 8; the dune beyond it is
+not part of the similarity). Exit status 1 if one fails.
 """
 import math
 import os
@@ -25,7 +25,7 @@ import sys
 import numpy as np
 
 try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
-    from scourPlot import (dimensionless, plot, read_profiles, read_scour, run_scour_profile,
+    from scourPlot import (dimensionless, plot, plot_each, read_profiles, read_scour, run_scour_profile,
                            similarity_spread)
     from tfsphCase import case_from_args, number, vector
 except ModuleNotFoundError:
@@ -56,7 +56,8 @@ def main():
     times = sorted({later[round(k * (len(later) - 1) / 4)] for k in range(5)}) if later else []
     shapes = dimensionless(profiles, EXIT, times)
     second = dimensionless(profiles, EXIT, [t for t in later if t >= 0.5 * last["t"]])
-    spread = similarity_spread(second, upto=1.0) if second else math.inf
+    spread = similarity_spread(second, upto=1.0) if len(second) > 1 else math.inf
+    plot_each(pp, profiles, name, xlabel="x [m]")
     plot(os.path.join(pp, "scour.png"),
          f"{name}: plane wall jet, V_j {vj:g} m/s, D_j {dj:g} m, F_j {fj:.2f} (dx {dx:g} m)",
          profiles, scour, EXIT, shapes,
@@ -68,7 +69,7 @@ def main():
         ("deepening", last["maxDepth"] > half["maxDepth"],
          f"{1e3 * half['maxDepth']:.0f} mm at t = {half['t']:g} s"),
         ("a dune downstream",
-         last["crestHeight"] > 0 and last["crestAt"] > last["maxDepthAt"],
+         last["crestHeight"] >= 0.1 * dx and last["crestAt"] > last["maxDepthAt"],
          f"crest {1e3 * last['crestHeight']:.0f} mm at x = {last['crestAt']:.3g} m"),
         ("below the equilibrium of Eq. 29", last["maxDepth"] < equilibrium,
          f"eps_m / eps_m_inf = {last['maxDepth'] / equilibrium:.2f} "
