@@ -113,7 +113,7 @@ def write(args, rows, paper):
         w.writeheader()
         w.writerows(rows)
     lines = [f"# Impinging jet: crater depth at t = {args.end_time:g} s against wall time "
-             f"({args.threads} threads)", "",
+             f"({args.threads} thread(s) per run)", "",
              "| series | dx [m] | E [MPa] | particles | steps | wall [s] | M particle-steps/s | "
              "wall per simulated s [s] | axis depth [mm] | width [mm] |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
@@ -136,7 +136,7 @@ def write(args, rows, paper):
         for r in rs:
             ax.annotate(f"dx {r['dx']:g}" if kind == "resolution" else f"E {r['E'] / 1e6:g} MPa",
                         (r["wall_s"], 1e3 * r["axis_depth_m"]), fontsize=7,
-                        textcoords="offset points", xytext=(4, 4))
+                        textcoords="offset points", xytext=(4, 4 if kind == "resolution" else -12))
     ax.set_xscale("log")
     ax.set(xlabel="wall time [s]", ylabel=f"crater depth at the axis, t = {args.end_time:g} s [mm]",
            title="impinging jet: what resolution and stiffness buy")

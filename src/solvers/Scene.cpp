@@ -484,59 +484,40 @@ template <int D> void Scene<D>::shiftParticles(double dt) {
     stateChanged();
 }
 
-/// Every wall set's condition starts on the built scene.
-template <int D> void Scene<D>::startConditions() {
+/// Calls f(condition, step) for every condition: the wall sets', then the image conditions'
+/// (their step without a wall set), each step built on the scene as it is now.
+template <int D> template <class F> void Scene<D>::forEachConditionStep(F&& f) {
     std::vector<ParticleSet<D>*> sets;
     for (auto& p : phases_) sets.push_back(&p.set);
     const std::vector<std::string> names = phaseNames();
-    const std::vector<const BoundaryCondition*> imaging = imagingConditions();
+    std::vector<const BoundaryCondition*> imaging;
+    for (const auto& c : imageConditions_) imaging.push_back(c.get());
+    auto step = [&](const std::vector<bool>& actsOn, const std::string& name,
+                    ParticleSet<D>* wall) {
+        return BoundaryStep<D>{names, sets,  actsOn, name,    wall,
+                               grid_, time_, dx_,    nextId_, imaging};
+    };
     for (std::size_t w = 0; w < walls_.size(); ++w) {
-        BoundaryStep<D> step{names,
-                             sets,
-                             wallInteraction_[w].actsOn,
-                             walls_[w].name(),
-                             &walls_[w],
-                             grid_,
-                             time_,
-                             dx_,
-                             nextId_,
-                             imaging};
-        conditions_[w]->start(step);
+        BoundaryStep<D> s = step(wallInteraction_[w].actsOn, walls_[w].name(), &walls_[w]);
+        f(*conditions_[w], s);
+    }
+    for (std::size_t c = 0; c < imageConditions_.size(); ++c) {
+        BoundaryStep<D> s = step(imageActsOn_[c], imageNames_[c], nullptr);
+        f(*imageConditions_[c], s);
     }
 }
 
-template <int D> std::vector<const BoundaryCondition*> Scene<D>::imagingConditions() const {
-    std::vector<const BoundaryCondition*> out;
-    for (const auto& c : imageConditions_) out.push_back(c.get());
-    return out;
+/// Every condition starts on the built scene.
+template <int D> void Scene<D>::startConditions() {
+    forEachConditionStep([](BoundaryCondition& c, BoundaryStep<D>& s) { c.start(s); });
 }
 
 /// The boundary conditions' particles inserted or removed before the step; true when a phase
 /// changed size. The neighbour lists notice the change and are rebuilt at the next evaluation.
 template <int D> bool Scene<D>::boundariesBeforeStep() {
-    std::vector<ParticleSet<D>*> sets;
-    for (auto& p : phases_) sets.push_back(&p.set);
     bool changed = false;
-    const std::vector<std::string> names = phaseNames();
-    const std::vector<const BoundaryCondition*> imaging = imagingConditions();
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-        BoundaryStep<D> step{names,
-                             sets,
-                             wallInteraction_[w].actsOn,
-                             walls_[w].name(),
-                             &walls_[w],
-                             grid_,
-                             time_,
-                             dx_,
-                             nextId_,
-                             imaging};
-        changed = conditions_[w]->beforeStep(step) || changed;
-    }
-    for (std::size_t c = 0; c < imageConditions_.size(); ++c) {
-        BoundaryStep<D> step{names, sets, imageActsOn_[c], imageNames_[c], nullptr, grid_,
-                             time_, dx_,  nextId_,         imaging};
-        changed = imageConditions_[c]->beforeStep(step) || changed;
-    }
+    forEachConditionStep(
+        [&](BoundaryCondition& c, BoundaryStep<D>& s) { changed = c.beforeStep(s) || changed; });
     return changed;
 }
 

@@ -90,7 +90,7 @@ private:
     void reportReducedStep(double dt, double requested);
     void checkParticles() const;
     bool boundariesBeforeStep();
-    std::vector<const BoundaryCondition*> imagingConditions() const;
+    template <class F> void forEachConditionStep(F&& f);
     void startConditions();
     void shiftParticles(double dt);
     void buildImages();

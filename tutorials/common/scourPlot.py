@@ -68,6 +68,41 @@ def similarity_spread(shapes, upto=2.0, points=41):
     return float((values.max(axis=0) - values.min(axis=0)).max())
 
 
+def snapshot_times(profiles, count=5):
+    """`count` write times after the first, evenly spread and ending with the last."""
+    later = list(profiles)[1:]
+    return sorted({later[round(k * (len(later) - 1) / (count - 1))] for k in range(count)}) \
+        if later else []
+
+
+def crater_checks(scour, dx, axis, coordinate="x"):
+    """The impinging jet's checks at the last write time: deepest within two columns of the
+    axis, at least dx deep, deeper than at half the run, and a dune (crest at least 0.1 dx above
+    the initial level) beyond the deepest point: (label, passed, value) each."""
+    last = scour[-1]
+    half = scour[np.searchsorted(scour["t"], 0.5 * last["t"])]
+    return [
+        ("deepest at the axis", abs(last["maxDepthAt"] - axis) <= 4 * dx + 1e-12,
+         f"eps_m at {coordinate} = {last['maxDepthAt']:.3g} m"),
+        ("crater at least dx deep", last["axisDepth"] >= dx,
+         f"{1e3 * last['axisDepth']:.1f} mm at t = {last['t']:g} s"),
+        ("deepening", last["axisDepth"] > half["axisDepth"],
+         f"{1e3 * half['axisDepth']:.1f} mm at t = {half['t']:g} s"),
+        ("a dune beyond the crater",
+         last["crestHeight"] >= 0.1 * dx and last["crestAt"] > last["maxDepthAt"],
+         f"crest {1e3 * last['crestHeight']:.1f} mm at {coordinate} = {last['crestAt']:.3g} m"),
+    ]
+
+
+def report(header, checks, pp):
+    """Prints the header and each check with PASS or FAIL; the exit status: 1 if one fails."""
+    print(header)
+    for label, passed, value in checks:
+        print(f"  {label}: {value} {'PASS' if passed else 'FAIL'}")
+    print(f"  wrote {os.path.relpath(os.path.join(pp, 'scour.png'))}, postProcessing/scour.csv")
+    return 0 if all(c[1] for c in checks) else 1
+
+
 def plot_each(pp, profiles, title, xlabel="x [m]"):
     """postProcessing/scourProfile_<t>.png beside each profile's CSV: the soil surface at t
     against the first write time's."""

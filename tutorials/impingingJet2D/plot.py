@@ -16,10 +16,9 @@ the deepest point). Exit status 1 if one fails.
 import os
 import sys
 
-import numpy as np
-
 try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
-    from scourPlot import dimensionless, plot, plot_each, read_profiles, read_scour, run_scour_profile
+    from scourPlot import (crater_checks, dimensionless, plot, plot_each, read_profiles,
+                           read_scour, report, run_scour_profile, snapshot_times)
     from tfsphCase import case_from_args, number
 except ModuleNotFoundError:
     sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
@@ -33,33 +32,15 @@ def main():
     dx = number(open(os.path.join(case, "constant/geometry")).read(), "particleSpacing")
     run_scour_profile(case, AXIS, AXIS, END)
     scour, profiles = read_scour(pp), read_profiles(pp)
-    last = scour[-1]
-    half = scour[np.searchsorted(scour["t"], 0.5 * last["t"])]
-    later = list(profiles)[1:]
-    times = sorted({later[round(k * (len(later) - 1) / 4)] for k in range(5)}) if later else []
-    shapes = dimensionless(profiles, AXIS, times)
+    shapes = dimensionless(profiles, AXIS, snapshot_times(profiles))
     plot_each(pp, profiles, name, xlabel="x [m]")
     plot(os.path.join(pp, "scour.png"),
          f"{name}: plane impinging jet, V_j 0.74 m/s, D_j 0.02 m, H_j 0.1 m (dx {dx:g} m)",
          profiles, scour, AXIS, shapes)
-    checks = [
-        ("deepest at the axis", abs(last["maxDepthAt"] - AXIS) <= 4 * dx + 1e-12,
-         f"eps_m at x = {last['maxDepthAt']:.3g} m"),
-        ("crater at least dx deep", last["axisDepth"] >= dx,
-         f"{1e3 * last['axisDepth']:.1f} mm at t = {last['t']:g} s"),
-        ("deepening", last["axisDepth"] > half["axisDepth"],
-         f"{1e3 * half['axisDepth']:.1f} mm at t = {half['t']:g} s"),
-        ("a dune beyond the crater",
-         last["crestHeight"] >= 0.1 * dx and last["crestAt"] > last["maxDepthAt"],
-         f"crest {1e3 * last['crestHeight']:.1f} mm at x = {last['crestAt']:.3g} m"),
-    ]
-    print(f"{name}: {len(scour)} write times to t = {last['t']:g} s; crater width at the "
-          f"initial level {1e3 * last['width']:.0f} mm (whole crater)")
-    for label, passed, value in checks:
-        print(f"  {label}: {value} {'PASS' if passed else 'FAIL'}")
-    print(f"  wrote {os.path.relpath(os.path.join(pp, 'scour.png'))}, postProcessing/scour.csv")
-    return 0 if all(c[1] for c in checks) else 1
-
+    last = scour[-1]
+    return report(f"{name}: {len(scour)} write times to t = {last['t']:g} s; crater width at the "
+                  f"initial level {1e3 * last['width']:.0f} mm (whole crater)",
+                  crater_checks(scour, dx, AXIS), pp)
 
 if __name__ == "__main__":
     sys.exit(main())

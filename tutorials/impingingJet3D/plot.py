@@ -23,7 +23,8 @@ import sys
 import numpy as np
 
 try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
-    from scourPlot import dimensionless, plot, plot_each, read_profiles, read_scour
+    from scourPlot import (crater_checks, dimensionless, plot, plot_each, read_profiles,
+                           read_scour, report, snapshot_times)
     from tfsphCase import app, case_from_args, number, write_times
 except ModuleNotFoundError:
     sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
@@ -57,37 +58,20 @@ def main():
     subprocess.run([app("tfsphScourProfile", case), "--case", case, "--quiet", "--axis", "0",
                     "0", "--to", repr(RADIUS)], check=True)
     scour, profiles = read_scour(pp), read_profiles(pp)
-    last = scour[-1]
-    half = scour[np.searchsorted(scour["t"], 0.5 * last["t"])]
-    later = list(profiles)[1:]
-    times = sorted({later[round(k * (len(later) - 1) / 4)] for k in range(5)}) if later else []
     plot_each(pp, profiles, name, xlabel="r [m]")
     plot(os.path.join(pp, "scour.png"),
          f"{name}: round impinging jet, V_j 1 m/s, D_j 0.04 m, H_j 0.1 m (dx {dx:g} m)",
-         profiles, scour, 0.0, dimensionless(profiles, 0.0, times), xlabel="r [m]")
+         profiles, scour, 0.0, dimensionless(profiles, 0.0, snapshot_times(profiles)),
+         xlabel="r [m]")
     soil_times = write_times(case, "soil")
     sectors = sector_depths(case, pp, dx, soil_times[0], soil_times[-1])
     spread = (sectors.max() - sectors.min()) / sectors.mean() if sectors.mean() > 0 else math.inf
-    checks = [
-        ("deepest at the axis", last["maxDepthAt"] <= 4 * dx + 1e-12,
-         f"eps_m at r = {last['maxDepthAt']:.3g} m"),
-        ("crater at least dx deep", last["axisDepth"] >= dx,
-         f"{1e3 * last['axisDepth']:.1f} mm at t = {last['t']:g} s"),
-        ("deepening", last["axisDepth"] > half["axisDepth"],
-         f"{1e3 * half['axisDepth']:.1f} mm at t = {half['t']:g} s"),
-        ("a dune ring beyond the crater",
-         last["crestHeight"] >= 0.1 * dx and last["crestAt"] > last["maxDepthAt"],
-         f"crest {1e3 * last['crestHeight']:.1f} mm at r = {last['crestAt']:.3g} m"),
+    checks = crater_checks(scour, dx, 0.0, "r") + [
         ("axisymmetric", spread <= 0.35,
          "depth near the axis by sector " + ", ".join(f"{1e3 * s:.1f}" for s in sectors)
          + f" mm (spread {spread:.2f} of the mean)"),
     ]
-    print(f"{name}: {len(scour)} write times to t = {last['t']:g} s")
-    for label, passed, value in checks:
-        print(f"  {label}: {value} {'PASS' if passed else 'FAIL'}")
-    print(f"  wrote {os.path.relpath(os.path.join(pp, 'scour.png'))}, postProcessing/scour.csv")
-    return 0 if all(c[1] for c in checks) else 1
-
+    return report(f"{name}: {len(scour)} write times to t = {scour[-1]['t']:g} s", checks, pp)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -25,8 +25,8 @@ import sys
 import numpy as np
 
 try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
-    from scourPlot import (dimensionless, plot, plot_each, read_profiles, read_scour, run_scour_profile,
-                           similarity_spread)
+    from scourPlot import (dimensionless, plot, plot_each, read_profiles, read_scour, report,
+                           run_scour_profile, similarity_spread, snapshot_times)
     from tfsphCase import case_from_args, number, vector
 except ModuleNotFoundError:
     sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
@@ -53,7 +53,7 @@ def main():
     last = scour[-1]
     half = scour[np.searchsorted(scour["t"], 0.5 * last["t"])]
     later = list(profiles)[1:]
-    times = sorted({later[round(k * (len(later) - 1) / 4)] for k in range(5)}) if later else []
+    times = snapshot_times(profiles)
     shapes = dimensionless(profiles, EXIT, times)
     second = dimensionless(profiles, EXIT, [t for t in later if t >= 0.5 * last["t"]])
     spread = similarity_spread(second, upto=1.0) if len(second) > 1 else math.inf
@@ -77,12 +77,7 @@ def main():
         ("self-similar profiles (Fig. 8)", spread <= 0.35,
          f"spread of eps/eps_m {spread:.2f} over {len(second)} profiles, x/x_d in [0, 1]"),
     ]
-    print(f"{name}: {len(scour)} write times to t = {last['t']:g} s")
-    for label, passed, value in checks:
-        print(f"  {label}: {value} {'PASS' if passed else 'FAIL'}")
-    print(f"  wrote {os.path.relpath(os.path.join(pp, 'scour.png'))}, postProcessing/scour.csv")
-    return 0 if all(c[1] for c in checks) else 1
-
+    return report(f"{name}: {len(scour)} write times to t = {last['t']:g} s", checks, pp)
 
 if __name__ == "__main__":
     sys.exit(main())
