@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace tfsph {
 
@@ -26,12 +27,17 @@ SurfaceProfile soilSurface(const std::vector<std::array<double, 3>>& points, int
     }
     p.height.assign(n, bottom);
     for (std::size_t k = 0; k < n; ++k) {
-        // Up from the bottom while the grains touch: one clear of the grain below by more than
-        // a spacing is suspended, not the bed.
-        std::sort(heights[k].begin(), heights[k].end());
-        for (double c : heights[k]) {
-            if (c - 0.5 * dx - p.height[k] > kSuspendedGap * dx) break;
-            p.height[k] = c + 0.5 * dx;
+        // Down from the highest grain: one clear of the next grain below (or of the bottom) by
+        // more than kSuspendedGap spacings is suspended; the first that is not is the bed's top.
+        // A crack inside the bed, below its top, does not matter.
+        auto& h = heights[k];
+        std::sort(h.begin(), h.end(), std::greater<>());
+        for (std::size_t i = 0; i < h.size(); ++i) {
+            const double below = i + 1 < h.size() ? h[i + 1] + 0.5 * dx : bottom;
+            if (h[i] - 0.5 * dx - below <= kSuspendedGap * dx) {
+                p.height[k] = h[i] + 0.5 * dx;
+                break;
+            }
         }
     }
     return p;

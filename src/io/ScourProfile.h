@@ -1,10 +1,10 @@
 #pragma once
 // The soil surface of a scour scene from its soil particles, and the scour it measures against
 // the initial surface (tfsphScourProfile; the seed paper's Figs. 5-9, 11-12, 14-16). The surface
-// is the top of the bed (the highest soil particle's centre plus dx/2, up from the bottom while
-// each particle lies within kSuspendedGap spacings of the one below: grains lifted into the jet
-// are not the bed) in each column `column` wide along the horizontal coordinate: x in 2D, the
-// distance from the jet's axis in 3D.
+// is the top of the bed (the centre plus dx/2 of the highest soil particle that lies within
+// kSuspendedGap spacings of the next one below it, or of the bottom: grains lifted into the jet
+// are not the bed, a crack inside the bed does not cut it) in each column `column` wide along the
+// horizontal coordinate: x in 2D, the distance from the jet's axis in 3D.
 
 #include <array>
 #include <vector>

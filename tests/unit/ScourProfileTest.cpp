@@ -83,8 +83,8 @@ TEST(ScourProfile, ScouredToTheBottomTakesTheBottom) {
 
 TEST(ScourProfile, GrainsSuspendedAboveTheBedAreNotItsSurface) {
     // Over a crater 0.03 m deep at x = 0.25 and a column scoured to the bottom at x = 0.1, grains
-    // lifted into the jet: 1.5 dx clear of the bed (suspended) in every column but one, and one resting
-    // on the bed (clear by less than kSuspendedGap dx, part of it) at x = 0.4.
+    // lifted into the jet: 1.5 dx clear of the bed (suspended) in every column but one, and one
+    // resting on the bed (clear by less than kSuspendedGap dx, part of it) at x = 0.4.
     auto crater = [](double x) {
         return x > 0.1 && x < 0.11 ? 0.1 : std::max(0.0, 0.03 * (1.0 - std::abs(x - 0.25) / 0.06));
     };
@@ -100,6 +100,16 @@ TEST(ScourProfile, GrainsSuspendedAboveTheBedAreNotItsSurface) {
         else
             EXPECT_NEAR(p.height[k], cut.height[k], 1e-12) << "column " << k;
     EXPECT_NEAR(p.height[10], 0.0, 1e-12) << "scoured to the bottom under suspended grains";
+}
+
+TEST(ScourProfile, ACrackInsideTheBedDoesNotCutItsSurface) {
+    // A bed lifted 3 dx off its bottom row (the bed torn off the floor): the surface stays its
+    // top, 0.1 m + 3 dx.
+    auto lifted = bed(0.0, 0.5, none, none);
+    for (auto& q : lifted)
+        if (q[1] > kDx) q[1] += 3 * kDx;
+    const SurfaceProfile p = soilSurface(lifted, 2, {0, 0}, 0.0, 0.5, 2 * kDx, kDx, 0.0);
+    for (double h : p.height) EXPECT_NEAR(h, 0.1 + 3 * kDx, 1e-12);
 }
 
 TEST(ScourProfile, RadialProfileOfAConicalCraterIn3D) {
