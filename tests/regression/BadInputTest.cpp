@@ -235,7 +235,7 @@ std::vector<BrokenCase> corpus() {
           "only a mirror stands alone"}},
         {"unknownShape",
          [](auto d) { set(d, "constant/geometry", "blocks[0].shape", "circle"); },
-         {"constant/geometry:", "unknown shape 'circle'", "box, tank"}},
+         {"constant/geometry:", "unknown shape 'circle'", "box, cylinder, tank"}},
         {"wallWithoutBoundaryCondition",
          [](auto d) {
              test::writeFile(d, "constant/boundaryConditions", "wall: {type: dynamic}\n");
