@@ -53,6 +53,7 @@ artificialStress:
   MonaghanGray: {epsilon: 0.3, exponent: 4}   # epsilon [-], exponent n [-] (Gray et al. 2001)
 boundaryCondition:
   dynamic: {clampDensity: true, noSlip: true}
+  adami: {clampDensity: true, noSlip: true}     # pressure extrapolated from the fluid (Adami et al. 2012)
   overflow: {clampDensity: true, noSlip: true}   # removeBeyond: [{point, normal}] required
   inlet: {clampDensity: true, noSlip: true}   # phase, exit: {point, normal}, speed [m/s] or speedTable: {time, speed} required
   mirror: {}                 # point, normal [m] required (no entry in constant/geometry)

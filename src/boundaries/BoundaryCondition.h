@@ -34,6 +34,9 @@ struct WallInteraction {
     /// Acting on both phases of a mixture, the wall set stands for the mixture beyond it (its
     /// solid fraction extrapolated from the soil); an inlet's buffer is clear water instead.
     bool standsForMixture = true;
+    /// The water's pressure at the wall particles is extrapolated from the water beside them
+    /// (Adami et al. 2012) instead of following their own continuity equation (Crespo 2007).
+    bool extrapolatePressure = false;
 };
 
 /// What a condition may change before a step.

@@ -46,6 +46,7 @@ public:
     ParticleSet<D>& phase(std::size_t k = 0) { return phases_[k].set; }
     const ParticleSet<D>& phase(std::size_t k = 0) const { return phases_[k].set; }
     std::vector<ParticleSet<D>>& walls() { return walls_; }
+    const std::vector<ParticleSet<D>>& walls() const { return walls_; }
     /// The boundary condition of wall set w.
     const BoundaryCondition& condition(std::size_t w) const { return *conditions_[w]; }
     const Grid<D>& grid() const { return grid_; }

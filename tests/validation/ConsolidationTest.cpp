@@ -118,6 +118,7 @@ struct Schemes {
     double dx, k, damping;
     std::string kernel;
     double hdx;
+    std::string floor = "dynamic"; ///< the floor's boundary condition
 };
 
 /// The column: soil 0-H_s, water 0-H_w, periodic in x over at least 3 kernel supports, a
@@ -154,7 +155,7 @@ std::string column(const std::string& name, const Schemes& c) {
                     "walls:\n  - {{name: floor, shape: box, min: [0, {}], max: [{}, 0]}}\n",
                     c.dx, floor, width, kHw + 0.05, width, kHw, width, kHs, floor, width));
     test::writeFile(dir, "constant/boundaryConditions",
-                    "periodic: [x]\nfloor: {type: dynamic, noSlip: false}\n");
+                    fmt::format("periodic: [x]\nfloor: {{type: {}, noSlip: false}}\n", c.floor));
     return dir;
 }
 
@@ -233,6 +234,20 @@ public:
             if (top_.count(soil.id()[i])) y += soil.position()[i][1];
         return top0_ - y / static_cast<double>(top_.size());
     }
+    /// Row means of the floor's excess pore pressure p - p_hyd(y), from its top row down [Pa].
+    static std::vector<double> floorRows(const Scene<2>& s) {
+        std::map<long, std::pair<double, int>> rows;
+        const auto& w = s.walls()[0];
+        for (std::size_t i = 0; i < w.size(); ++i) {
+            const double y = w.position()[i][1];
+            auto& r = rows[-std::lround(y / s.dx() - 0.5)];
+            r.first += w.scalar("pressure")[i] - Poroelastic::hydrostatic(y);
+            r.second += 1;
+        }
+        std::vector<double> out;
+        for (const auto& [row, r] : rows) out.push_back(r.first / r.second);
+        return out;
+    }
     /// Layer means (rows of dx) of the water's excess pore pressure inside the soil.
     std::map<long, double> profile(const Scene<2>& s) const {
         std::map<long, std::pair<double, int>> rows;
@@ -293,10 +308,13 @@ TEST(Consolidation, SeriesSolutionMatchesAFiniteDifferenceSolution) {
     EXPECT_LT(ref.B, 0.7);
 }
 
-TEST(Consolidation, UndrainedResponseOfTheSuddenSelfWeightLoad) {
-    const Schemes schemes{0.01, 2e-4, 400, "WendlandC2", 1.5};
+/// The undrained response on a floor of the given condition: mean excess and effective stress
+/// at mid-depth over 0.04-0.06 s within 5 % (the storage, B); returns the top settlement's error
+/// against the series [% of the series].
+double checkUndrained(const std::string& name, const std::string& floor) {
+    const Schemes schemes{0.01, 2e-4, 400, "WendlandC2", 1.5, floor};
     const Poroelastic ref(schemes.k);
-    Case c(column("consolidationUndrained", schemes));
+    Case c(column(name, schemes));
     Scene<2> s(c);
     const Probe probe(s);
     runTo(s, 0.04);
@@ -313,15 +331,29 @@ TEST(Consolidation, UndrainedResponseOfTheSuddenSelfWeightLoad) {
     }
     u /= n, sigma /= n, uRef /= n, settle /= n, settleRef /= n;
     const double dsigma = ref.loadIncrement(0.5 * kHs);
-    std::printf("undrained response, mean over 0.04-0.06 s (T = %.4f): mid-depth excess %.1f Pa "
-                "against %.1f Pa (B %.4f: %.2f %%; measured u / dsigma %.4f), -sigma'_yy %.1f Pa "
-                "against %.1f Pa (%.2f %%); top settlement %.4g mm against %.4g mm (%.2f %%)\n",
-                ref.timeFactor(0.05), u, uRef, ref.B, 100 * (u - uRef) / (ref.B * dsigma),
-                u / dsigma, sigma, dsigma - uRef,
-                100 * (sigma - dsigma + uRef) / ((1 - ref.B) * dsigma), 1e3 * settle,
-                1e3 * settleRef, 100 * (settle / settleRef - 1));
+    std::printf(
+        "undrained response (%s floor), mean over 0.04-0.06 s (T = %.4f): mid-depth excess %.1f Pa "
+        "against %.1f Pa (B %.4f: %.2f %%; measured u / dsigma %.4f), -sigma'_yy %.1f Pa "
+        "against %.1f Pa (%.2f %%); top settlement %.4g mm against %.4g mm (%.2f %%)\n",
+        floor.c_str(), ref.timeFactor(0.05), u, uRef, ref.B, 100 * (u - uRef) / (ref.B * dsigma),
+        u / dsigma, sigma, dsigma - uRef, 100 * (sigma - dsigma + uRef) / ((1 - ref.B) * dsigma),
+        1e3 * settle, 1e3 * settleRef, 100 * (settle / settleRef - 1));
     EXPECT_NEAR(u, uRef, 0.05 * ref.B * dsigma);
     EXPECT_NEAR(sigma, dsigma - uRef, 0.05 * (1 - ref.B) * dsigma);
+    return 100 * (settle / settleRef - 1);
+}
+
+// The dynamic floor drains: its wall particles start hydrostatic, and the water next to them
+// flows into their continuity as the load compresses it (the settlement +5 %, not checked).
+TEST(Consolidation, UndrainedResponseOfTheSuddenSelfWeightLoad) {
+    checkUndrained("consolidationUndrained", "dynamic");
+}
+
+// An Adami floor carries the pore pressure extrapolated from the water above it, so the water
+// does not drain into it. Tolerance on the top settlement 4 % of the series (measured +3.0 %; the
+// dynamic floor +5.2 %).
+TEST(Consolidation, UndrainedResponseOnAnAdamiFloor) {
+    EXPECT_NEAR(checkUndrained("consolidationUndrainedAdami", "adami"), 0.0, 4.0);
 }
 
 struct Comparison {
@@ -332,8 +364,14 @@ struct Comparison {
 /// The consolidation from the undrained state: window means about `times` (0.04 s, samples
 /// every 0.0025 s) of the mid-depth excess and the consolidation settlement, and the series
 /// over the same samples; writes consolidation.csv and profiles.csv into the case directory.
-std::vector<Comparison> consolidate(const std::string& name, const Schemes& schemes,
-                                    const std::vector<double>& times) {
+struct Consolidation {
+    std::vector<Comparison> rows;
+    std::vector<double> floor; ///< the floor's row means of the excess at the end, top row first
+    double water = 0;          ///< the excess of the water's lowest row at the end
+};
+
+Consolidation consolidate(const std::string& name, const Schemes& schemes,
+                          const std::vector<double>& times) {
     const Poroelastic ref(schemes.k);
     const std::string dir = column(name, schemes);
     Case c(dir);
@@ -370,13 +408,17 @@ std::vector<Comparison> consolidate(const std::string& name, const Schemes& sche
         out[j].u /= count[j], out[j].uRef /= count[j];
         out[j].s /= count[j], out[j].sRef /= count[j];
     }
-    return out;
+    return {out, Probe::floorRows(s), probe.profile(s).begin()->second};
 }
 
-void checkConsolidation(const std::string& name, const Schemes& schemes) {
+/// `floorFollows`: the floor's rows that the water reaches (within the kernel support 2h of its
+/// lowest row) carry its lowest row's excess at the end, within 10 % of B dsigma(H/2).
+void checkConsolidation(const std::string& name, const Schemes& schemes,
+                        bool floorFollows = false) {
     const Poroelastic ref(schemes.k);
     const auto start = std::chrono::steady_clock::now();
-    const auto rows = consolidate(name, schemes, {0.06, 0.1, 0.2, 0.3, 0.4, 0.55});
+    const Consolidation run = consolidate(name, schemes, {0.06, 0.1, 0.2, 0.3, 0.4, 0.55});
+    const auto& rows = run.rows;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double u0 = ref.B * ref.loadIncrement(0.5 * kHs), s1 = ref.B * ref.finalSettlement();
@@ -413,6 +455,15 @@ void checkConsolidation(const std::string& name, const Schemes& schemes) {
     };
     std::printf("  best-fit c_v / c_v: %.3f from u(H/2), %.3f from the settlement\n", fit(false),
                 fit(true));
+    // Wall rows at (k + 1/2) dx below the floor, the water's lowest at dx / 2: k + 1 < 2h / dx.
+    const auto reached = static_cast<std::size_t>(std::ceil(2 * schemes.hdx) - 1);
+    std::printf("  at the end: the water's lowest row %.1f Pa; the floor's rows from the top",
+                run.water);
+    for (std::size_t k = 0; k < reached; ++k) std::printf(" %.1f", run.floor[k]);
+    std::printf(" Pa (excess)\n");
+    if (floorFollows)
+        for (std::size_t k = 0; k < reached; ++k)
+            EXPECT_NEAR(run.floor[k], run.water, 0.1 * u0) << "floor row " << k;
 }
 
 TEST(Consolidation, SelfWeightColumnAgainstTheSeriesSolution) {
@@ -427,6 +478,13 @@ TEST(Consolidation, SelfWeightColumnAgainstTheSeriesSolution) {
 // kernel sum (the default) has no lattice error.
 TEST(Consolidation, SelfWeightColumnWithTheDefaultKernel) {
     checkConsolidation("consolidationDefaultKernel", {0.005, 2e-3, 0, "WendlandC2", 1.5});
+}
+
+// The same on an Adami floor: its wall rows carry the extrapolated pore pressure, not the excess
+// of the undrained start (a dynamic floor keeps it: 1280 Pa at 0.3 s in its deepest row).
+TEST(Consolidation, SelfWeightColumnOnAnAdamiFloor) {
+    checkConsolidation("consolidationAdamiFloor", {0.005, 2e-3, 0, "WendlandC2", 1.5, "adami"},
+                       true);
 }
 
 } // namespace

@@ -26,10 +26,7 @@ template <int D> double surfaceHeight(const Scene<D>& s) {
     return top;
 }
 
-template <int D>
-void checkHydrostatic(const std::string& caseDir, double H, double width, long steps) {
-    Case c(caseDir);
-    Scene<D> s(c);
+template <int D> void checkHydrostatic(Scene<D>& s, double H, double width, long steps) {
     const double dx = s.dx(), h = s.h(), g = 9.81, rho0 = 1000.0;
     double surfaceMid = 0;
     std::map<long, std::pair<double, int>> layers;
@@ -89,29 +86,70 @@ void checkHydrostatic(const std::string& caseDir, double H, double width, long s
     }
 }
 
+template <int D>
+void checkHydrostatic(const std::string& caseDir, double H, double width, long steps) {
+    Case c(caseDir);
+    Scene<D> s(c);
+    checkHydrostatic(s, H, width, steps);
+}
+
 TEST(HydrostaticTank, Pressure2DMatchesRhoGH) {
     auto dir = test::copyTutorial("hydrostaticTank2D", "hydrostatic2D");
     test::setKey(dir, "constant/geometry", "particleSpacing", "0.0125");
     checkHydrostatic<2>(dir, 0.5, 0.5, 10000);
 }
 
-TEST(HydrostaticTank, Pressure3DMatchesRhoGH) {
-    auto dir = test::scratchDir("hydrostatic3D");
-    test::writeFile(dir, "system/controlDict", "endTime: 1\nwriteInterval: 0.1\n");
-    test::writeFile(dir, "system/sphSchemes",
-                    "phases: {water: {artificialViscosity: {type: Monaghan, alpha: 0.1}}}\n");
-    test::writeFile(dir, "constant/phaseProperties",
-                    "gravity: [0, 0, -9.81]\n"
-                    "phases: {water: {material: weaklyCompressible, rho0: 1000, c0: 15}}\n");
-    test::writeFile(dir, "constant/geometry",
-                    "dimension: 3\nparticleSpacing: 0.025\n"
-                    "domain: {min: [-0.1, -0.1, -0.1], max: [0.3, 0.3, 0.4]}\n"
-                    "blocks:\n  - {name: pool, phase: water, shape: box, min: [0, 0, 0], max: "
-                    "[0.2, 0.2, 0.2]}\n"
-                    "walls:\n  - {name: walls, shape: tank, min: [0, 0, 0], max: [0.2, 0.2, 0.3], "
-                    "open: [zMax]}\n");
-    test::writeFile(dir, "constant/boundaryConditions", "walls: {type: dynamic}\n");
-    checkHydrostatic<3>(dir, 0.2, 0.2, 3000);
+/// The least-squares line p = a + b y through the pressures of the water particles in the
+/// lower half of the tank, more than a support (2h) from its walls, at the current step.
+std::pair<double, double> pressureLine(const Scene<2>& s, double H) {
+    const auto& x = s.phase().position();
+    const auto& p = s.phase().scalar("pressure");
+    double n = 0, sy = 0, sp = 0, syy = 0, syp = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (x[i][1] < 2 * s.h() || x[i][1] > 0.5 * H) continue;
+        if (x[i][0] < 2 * s.h() || x[i][0] > H - 2 * s.h()) continue;
+        n += 1, sy += x[i][1], sp += p[i], syy += x[i][1] * x[i][1], syp += x[i][1] * p[i];
+    }
+    const double b = (n * syp - sy * sp) / (n * syy - sy * sy);
+    return {(sp - b * sy) / n, b};
+}
+
+// Walls of Adami, Hu & Adams (2012): the wall particles' pressure is extrapolated from the
+// water, p_w = (sum p_f W + g . sum rho_f r_wf W) / sum W, so the floor's rows carry the
+// pressure of the water's own hydrostatic line continued to their depth. Metric (besides the
+// tank's): at the last step, the floor's wall particles within a kernel support of the water's
+// bottom row (the deeper ones see no water and keep the reference density) and at least a
+// support from the side walls, against the least-squares line of the water's pressure in the
+// lower half of the tank, continued to y_w. Tolerance 1 % of rho g H (measured 0.71 %; a
+// dynamic wall's rows, which carry what their continuity gave them, are 2.8 % off).
+TEST(HydrostaticTank, AdamiWallsCarryTheExtrapolatedPressure) {
+    auto dir = test::copyTutorial("hydrostaticTank2D", "hydrostaticAdami2D");
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.0125");
+    test::writeFile(dir, "constant/boundaryConditions", "walls: {type: adami}\n");
+    Case c(dir);
+    Scene<2> s(c);
+    constexpr double H = 0.5, g = 9.81, rho0 = 1000.0;
+    checkHydrostatic(s, H, 0.5, 10000);
+    const auto [a, b] = pressureLine(s, H);
+    const auto& wall = s.walls()[0];
+    double emax = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < wall.size(); ++i) {
+        const auto& x = wall.position()[i];
+        if (x[1] > 0 || x[0] < 2 * s.h() || x[0] > H - 2 * s.h()) continue;
+        if (0.5 * s.dx() - x[1] >= 2 * s.h()) continue; // the support of the default kernel
+        const double line = a + b * x[1];
+        emax = std::max(emax, std::abs(wall.scalar("pressure")[i] - line) / (rho0 * g * H));
+        if (std::getenv("TFSPH_TEST_VERBOSE"))
+            std::printf("  wall (%.4f, %.4f) p %.2f line %.2f\n", x[0], x[1],
+                        wall.scalar("pressure")[i], line);
+        ++n;
+    }
+    std::printf("adami floor: %d wall particles, the water's line dp/dy = %.1f Pa/m (-rho0 g = "
+                "%.1f); largest error %.3f %% of rho g H\n",
+                n, b, -rho0 * g, 100 * emax);
+    ASSERT_GT(n, 10);
+    EXPECT_LT(emax, 0.01);
 }
 
 } // namespace

@@ -12,6 +12,7 @@
 #include "terms/water/MorrisViscosity.h"
 #include "terms/water/NoSlipVelocity.h"
 #include "terms/water/PressureGradient.h"
+#include "terms/water/WallPressureExtrapolation.h"
 
 #include <cmath>
 #include <limits>
@@ -243,6 +244,9 @@ template <int D> void WeaklyCompressible<D>::computeRates(PhaseState<D>& s) {
         wallPair_.resize(s.walls.size());
         for (std::size_t w = 0; w < s.walls.size(); ++w) {
             wallRates(s, w);
+            if (s.wallInteraction[w].extrapolatePressure)
+                withBool(pairConstants().periodic,
+                         [&](auto per) { extrapolatePressure<decltype(per)::value>(s, w); });
             const bool noSlip = s.wallInteraction[w].noSlip;
             withWaterTerms(av && av_.walls, lam && noSlip, false, vol, [&](auto selection) {
                 using Own = typename decltype(selection)::Own;
@@ -416,6 +420,61 @@ template <int D> void WeaklyCompressible<D>::wallRates(PhaseState<D>& s, std::si
         for (int d = 0; d < D; ++d) vsum[d] = sums.vw[d];
         vNoSlip[i] = sums.w > 0 ? Vec<D>(2.0 * v[i] - vsum / sums.w) : v[i];
     }
+}
+
+/// The pressure of wall set w extrapolated from the water and its images (Adami et al. 2012),
+/// the density from the EOS (times the wall's phi_l in a mixture); no continuity of its own. A
+/// wall particle with no water in its kernel keeps the reference density; `clampDensity` keeps
+/// every one at or above it, as on a dynamic wall.
+template <int D>
+template <bool PER>
+void WeaklyCompressible<D>::extrapolatePressure(PhaseState<D>& s, std::size_t w) {
+    auto& set = s.walls[w];
+    const auto& x = set.position();
+    auto& rho = set.scalar("density");
+    auto& drho = set.scalar("densityRate");
+    const double* phiWall = liquidFraction(set);
+    const bool clamp = s.wallInteraction[w].clampDensity;
+    struct Source {
+        const ParticleSet<D>* set;
+        const NeighbourList* list;
+    };
+    std::vector<Source> sources{{&s.set, &s.lists(s.firstWall + w, s.self)}};
+    for (const auto& img : s.images)
+        sources.push_back({img.set, &s.lists(s.firstWall + w, img.list)});
+    const PairConstants<D> k = pairConstants();
+    const KernelTable& kernel = *scene_.kernel;
+    const Vec<D> gravity = scene_.gravity;
+    const double rho0 = eos_->rho0();
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        term::WallPressureExtrapolation<D> sums;
+        for (const Source& src : sources) {
+            const auto& xf = src.set->position();
+            const auto& pf = src.set->scalar("pressure");
+            const auto& rf = src.set->scalar("density");
+            const double* phi = liquidFraction(*src.set);
+            for (std::size_t t = 0; t < src.list->size(i); ++t) {
+                const std::uint32_t j = src.list->begin(i)[t];
+                std::array<double, D> r;
+                double r2 = 0;
+                for (int d = 0; d < D; ++d) {
+                    r[d] = minimumImage<D, PER>(x[i][d] - xf[j][d], k, d);
+                    r2 += r[d] * r[d];
+                }
+                if (r2 >= k.R2) continue;
+                double W, F;
+                kernel.eval(r2, W, F);
+                sums.add(r, W, pf[j], phi ? rf[j] / phi[j] : rf[j]);
+            }
+        }
+        double intrinsic = sums.empty() ? rho0 : eos_->density(sums.pressure(gravity));
+        if (clamp) intrinsic = std::max(intrinsic, rho0);
+        rho[i] = phiWall ? phiWall[i] * intrinsic : intrinsic;
+        drho[i] = 0.0;
+    }
+    evaluateEos(set);
 }
 
 template <int D> double WeaklyCompressible<D>::stableTimeStep(const PhaseState<D>& s) const {

@@ -52,6 +52,7 @@ private:
     void particleRates(const PhaseState<D>& s, std::size_t i, const PairConstants<D>& k,
                        FluidSums<D>& sums) const;
     void wallRates(PhaseState<D>& s, std::size_t w);
+    template <bool PER> void extrapolatePressure(PhaseState<D>& s, std::size_t w);
     void evaluateEos(ParticleSet<D>& set);
     void clampDensity(ParticleSet<D>& wall) const;
     static const double* liquidFraction(const ParticleSet<D>& set);
