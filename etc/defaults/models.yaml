@@ -52,11 +52,14 @@ artificialStress:
   none: {}
   MonaghanGray: {epsilon: 0.3, exponent: 4}   # epsilon [-], exponent n [-] (Gray et al. 2001)
 boundaryCondition:
-  dynamic: {clampDensity: true, noSlip: true}
-  adami: {clampDensity: true, noSlip: true}     # pressure extrapolated from the fluid (Adami et al. 2012)
-  overflow: {clampDensity: true, noSlip: true}   # removeBeyond: [{point, normal}] required
+  dynamic: {clampDensity: true, noSlip: true, wallFriction: {type: none}}
+  adami: {clampDensity: true, noSlip: true, wallFriction: {type: none}}     # pressure extrapolated from the fluid (Adami et al. 2012)
+  overflow: {clampDensity: true, noSlip: true, wallFriction: {type: none}}   # removeBeyond: [{point, normal}] required
   inlet: {clampDensity: true, noSlip: true}   # phase, exit: {point, normal}, speed [m/s] or speedTable: {time, speed} required
   mirror: {}                 # point, normal [m] required (no entry in constant/geometry)
+wallFriction:                # the soil on a wall set (boundaryCondition <set>.wallFriction)
+  none: {}                   # the wall carries the soil's extrapolated stress (noSlip decides the shear)
+  Coulomb: {}                # frictionAngle delta [deg], optional: the soil's own friction angle (rough)
 shape:
   box: {}                    # min, max [m] required
   tank: {layers: 0, open: []}   # min, max [m] inner box; layers 0 = enough to cover the kernel support

@@ -8,6 +8,8 @@ AdamiWall::AdamiWall(const Dictionary& dict) {
     interaction_.clampDensity = dict.get<bool>("clampDensity");
     interaction_.noSlip = dict.get<bool>("noSlip");
     interaction_.extrapolatePressure = true;
+    interaction_.friction =
+        Registry<WallFriction>::instance().create(dict.sub("wallFriction"))->coefficients();
 }
 
 TFSPH_REGISTER(BoundaryCondition, AdamiWall, "adami",

@@ -11,6 +11,7 @@
 #include "core/CellList.h"
 #include "core/Field.h"
 #include "core/ParticleSet.h"
+#include "models/wallFriction/WallFriction.h"
 
 #include <Eigen/Core>
 
@@ -24,7 +25,7 @@ class CheckpointReader;
 class CheckpointWriter;
 class Dictionary;
 
-/// How a fluid phase interacts with a set of wall particles in the fused pair loop.
+/// How a phase interacts with a set of wall particles in the fused pair loop.
 struct WallInteraction {
     bool clampDensity = true; ///< wall density never below rho0 (no suction at the wall)
     bool noSlip = true;       ///< laminar viscosity sees the wall velocity (no-slip)
@@ -37,6 +38,7 @@ struct WallInteraction {
     /// The water's pressure at the wall particles is extrapolated from the water beside them
     /// (Adami et al. 2012) instead of following their own continuity equation (Crespo 2007).
     bool extrapolatePressure = false;
+    WallFrictionCoefficients friction; ///< how the soil slides on the wall (wallFriction)
 };
 
 /// What a condition may change before a step.

@@ -577,6 +577,16 @@ template <int D> std::string Scene<D>::actsOnList(const WallInteraction& wall) c
     return names.size() == phases_.size() ? "" : fmt::format(", on {}", fmt::join(names, ", "));
 }
 
+namespace {
+/// The soil's friction on a wall set, for the report.
+std::string frictionText(const WallFrictionCoefficients& f) {
+    if (!f.coulomb) return "";
+    return std::isnan(f.frictionAngle)
+               ? ", Coulomb friction at the soil's friction angle"
+               : fmt::format(", Coulomb friction at {} deg", f.frictionAngle);
+}
+} // namespace
+
 template <int D> std::vector<BlockCount> Scene<D>::blocks() const {
     std::vector<BlockCount> out;
     for (const auto& p : phases_) {
@@ -588,6 +598,7 @@ template <int D> std::vector<BlockCount> Scene<D>::blocks() const {
         out.push_back({walls_[w].name(),
                        "wall (" + wallBcNames_[w] +
                            (wallInteraction_[w].noSlip ? ", no-slip" : ", free-slip") +
+                           frictionText(wallInteraction_[w].friction) +
                            actsOnList(wallInteraction_[w]) + ")",
                        walls_[w].size()});
     return out;
@@ -614,9 +625,12 @@ template <int D> std::vector<std::string> Scene<D>::describe() const {
         if (!line.empty())
             out.push_back(fmt::format("  {} ({}): {}", walls_[w].name(), wallBcNames_[w], line));
     }
-    for (std::size_t c = 0; c < imageConditions_.size(); ++c)
+    for (std::size_t c = 0; c < imageConditions_.size(); ++c) {
+        WallInteraction acting;
+        acting.actsOn = imageActsOn_[c];
         out.push_back(fmt::format("  {}: {}{}", imageNames_[c], imageConditions_[c]->describe(),
-                                  actsOnList(WallInteraction{true, true, imageActsOn_[c]})));
+                                  actsOnList(acting)));
+    }
     for (const auto& in : interactions_) {
         const auto lines = in.model->describe(fmt::format(
             "{} ({}, {} + {})", in.name, in.type, phases_[in.fluid].name, phases_[in.solid].name));

@@ -461,9 +461,10 @@ void checkConsolidation(const std::string& name, const Schemes& schemes,
                 run.water);
     for (std::size_t k = 0; k < reached; ++k) std::printf(" %.1f", run.floor[k]);
     std::printf(" Pa (excess)\n");
-    if (floorFollows)
-        for (std::size_t k = 0; k < reached; ++k)
-            EXPECT_NEAR(run.floor[k], run.water, 0.1 * u0) << "floor row " << k;
+    if (!floorFollows) return;
+    for (std::size_t k = 0; k < reached; ++k) {
+        EXPECT_NEAR(run.floor[k], run.water, 0.1 * u0) << "floor row " << k;
+    }
 }
 
 TEST(Consolidation, SelfWeightColumnAgainstTheSeriesSolution) {

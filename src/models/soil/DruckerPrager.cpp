@@ -99,6 +99,10 @@ double DruckerPrager::returnToYieldSurface(Tensor3& sigma, double psi) const {
     return (1.0 - r) * j / (std::sqrt(3.0) * shearModulus());
 }
 
+double DruckerPrager::frictionAngle() const {
+    return theta_ / kDegree;
+}
+
 std::string DruckerPrager::describe() const {
     return fmt::format("Drucker-Prager, {} flow (friction angle {:.4g} deg, cohesion {:.4g} Pa, "
                        "fit {}; {})",

@@ -31,6 +31,7 @@ public:
     double returnToYieldSurface(Tensor3& sigma, double psi) const override;
     double yieldFunction(const Tensor3& sigma, double psi) const override;
     bool yields() const override { return true; }
+    double frictionAngle() const override;
     std::string describe() const override;
 
     /// alpha and k for the apparent friction angle theta + psi (Eqs. 12-13 for plane strain).

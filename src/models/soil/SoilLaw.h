@@ -6,6 +6,7 @@
 
 #include "core/Types.h"
 
+#include <limits>
 #include <string>
 
 namespace tfsph {
@@ -51,6 +52,8 @@ public:
     virtual double yieldFunction(const Tensor3& sigma, double psi) const;
     /// Whether the law has a yield surface (and so a plastic return).
     virtual bool yields() const { return false; }
+    /// The Mohr-Coulomb friction angle [deg] (a rough wall's friction); NaN for a law without.
+    virtual double frictionAngle() const { return std::numeric_limits<double>::quiet_NaN(); }
     /// One line for the scene report.
     virtual std::string describe() const;
 

@@ -1,10 +1,12 @@
 #include "solvers/materials/ElastoPlastic.h"
 
+#include "core/CellList.h"
 #include "core/Registry.h"
 #include "solvers/ParticleChecks.h"
 #include "solvers/PeriodicImage.h"
 #include "solvers/SceneSetup.h"
 #include "terms/soil/ArtificialStress.h"
+#include "terms/soil/CoulombWallStress.h"
 #include "terms/soil/SoilArtificialViscosity.h"
 #include "terms/soil/SoilContinuity.h"
 #include "terms/soil/StressDiffusion.h"
@@ -15,6 +17,7 @@
 
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 
 namespace tfsph {
@@ -122,6 +125,8 @@ void ElastoPlastic<D>::start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>&
         std::fill(phi.begin(), phi.end(), phi0_);
     }
     wallStressOverRho2_.resize(walls.size());
+    wallNormal_.resize(walls.size());
+    geometricNormal_.assign(walls.size(), {});
 }
 
 template <int D> void ElastoPlastic<D>::immerse(double fluidDensity) {
@@ -187,6 +192,10 @@ template <bool AV, bool AVW, bool AS, bool DIFF> struct SoilSelection {
                  Optional<DIFF, term::StressDiffusion>>;
     using Walls = TermList<term::SoilContinuity, term::VelocityGradient, term::StressDivergence,
                            Optional<AVW, term::SoilArtificialViscosity>>;
+    /// Against a wall set with Coulomb friction (its wallFriction), picked once per set.
+    using CoulombWalls =
+        TermList<term::SoilContinuity, term::VelocityGradient, term::CoulombWallStress,
+                 Optional<AVW, term::SoilArtificialViscosity>>;
 };
 
 /// Calls f(PER, SoilSelection<...>{}) for the case: the one dispatch from the selection to a
@@ -213,6 +222,7 @@ template <class F> void withSoilTerms(bool periodic, bool av, bool avw, bool as,
 } // namespace
 
 template <int D> void ElastoPlastic<D>::computeRates(PhaseState<D>& s) {
+    resolveWallFriction(s);
     bool periodic = false;
     for (int d = 0; d < D; ++d) periodic = periodic || scene_.grid->periodic(d);
     {
@@ -235,6 +245,23 @@ template <int D> void ElastoPlastic<D>::computeRates(PhaseState<D>& s) {
     }
     ScopedPhase t(s.times, Phase::soilLaw);
     constitutiveRates(s);
+}
+
+/// mu = tan(delta) of each Coulomb wall set (-1 for the others); delta defaults to the soil's
+/// own friction angle.
+template <int D> void ElastoPlastic<D>::resolveWallFriction(const PhaseState<D>& s) {
+    wallFriction_.assign(s.walls.size(), -1.0);
+    for (std::size_t w = 0; w < s.walls.size(); ++w) {
+        const WallFrictionCoefficients& f = s.wallInteraction[w].friction;
+        if (!f.coulomb) continue;
+        const double delta = std::isnan(f.frictionAngle) ? law_->frictionAngle() : f.frictionAngle;
+        if (std::isnan(delta))
+            runError("constant/boundaryConditions: wall set '{}': wallFriction Coulomb without "
+                     "frictionAngle takes the soil's friction angle, and the soil law ({}) has "
+                     "none; give frictionAngle [deg] in [0, 90)",
+                     s.walls[w].name(), law_->describe());
+        wallFriction_[w] = std::tan(delta * M_PI / 180.0);
+    }
 }
 
 template <int D>
@@ -261,6 +288,51 @@ void ElastoPlastic<D>::prepareParticleTerms(const ParticleSet<D>& set,
         artificialStress[i] = eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
     }
 }
+
+/// The outward normal of each particle of a fixed wall set, from the wall's own shape: the
+/// kernel-weighted direction away from the other wall particles within the support (a floor's
+/// top row: up). Unlike the direction towards the soil it does not tilt where the soil ends on
+/// the wall (a block's free ends), where the contact's normal would push the soil along it.
+template <int D>
+std::vector<Vec<D>> ElastoPlastic<D>::wallNormals(const ParticleSet<D>& wall) const {
+    ParticleSet<D> sorted = wall;
+    CellList<D> cells;
+    cells.build(*scene_.grid, sorted);
+    std::unordered_map<Index, std::size_t> at;
+    for (std::size_t k = 0; k < wall.size(); ++k) at[wall.id()[k]] = k;
+    std::vector<Vec<D>> out(wall.size(), Vec<D>::Zero());
+    const auto& xs = sorted.position();
+    const double R2 = kernel().radius2();
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+        Vec<D> away = Vec<D>::Zero();
+        cells.forCandidates(xs[k], xs.data(), [&](std::size_t, const Vec<D>& dx, double r2) {
+            if (r2 >= R2) return;
+            double wk, F;
+            kernel().eval(r2, wk, F);
+            away += wk * dx;
+        });
+        const double norm = away.norm();
+        out[at.at(sorted.id()[k])] = norm > 0 ? Vec<D>(away / norm) : away;
+    }
+    return out;
+}
+
+namespace {
+
+/// The share of the soil's shear traction on the wall's plane that a Coulomb wall holds,
+/// min(1, mu max(-n.t.n, 0) / |tau|), tau = t n - (n.t.n) n, for the soil's extrapolated stress t
+/// at a wall particle whose normal n points into the soil (term::CoulombWallStress bounds each
+/// pair's traction the same way).
+template <int D> double heldShare(const Tensor3& t, const Vec<D>& n, double mu) {
+    const Eigen::Matrix<double, D, D> s = t.template topLeftCorner<D, D>();
+    const Vec<D> traction = s * n;
+    const double normal = n.dot(traction);
+    const double magnitude = (traction - normal * n).norm();
+    const double bound = mu * std::max(-normal, 0.0);
+    return magnitude <= bound ? 1.0 : bound / magnitude;
+}
+
+} // namespace
 
 template <int D>
 template <bool PER>
@@ -290,7 +362,12 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
     const double rhoF = poreFluidDensity_;
     const auto wcomp = stressColumns<D>(set);
     auto& out = wallStressOverRho2_[w];
+    auto& normals = wallNormal_[w];
+    normals.resize(x.size());
     const bool noSlip = s.wallInteraction[w].noSlip;
+    const double mu = wallFriction_[w];
+    if (mu >= 0 && geometricNormal_[w].size() != x.size()) geometricNormal_[w] = wallNormals(set);
+    const auto& geometric = geometricNormal_[w];
     const double R2 = kernel().radius2(), rhoW2 = rho0_ * rho0_;
     const Vec<D> g = scene_.gravity;
     const PeriodicImage<D, PER> image(*scene_.grid);
@@ -327,12 +404,20 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
         if (wsum > 0) {
             // Adami et al. (2012) in tensor form: the Shepard average of the soil stress plus the
             // weight of the soil between it and the wall particle.
+            normal = towardsSoil.normalized();
+            // A Coulomb wall's contact acts along the wall's own normal where it faces the soil.
+            if (mu >= 0 && geometric[i].dot(normal) > 0) normal = geometric[i];
             t = (sigma - weight * Tensor3::Identity()) / wsum;
             u = vsum / wsum - v[i];
-            normal = towardsSoil.normalized();
         }
         Vec<D> mirrored = -u; // no-slip: the soil's velocity relative to the wall reversed
-        if (!noSlip) {
+        if (mu >= 0) {
+            const double held = heldShare<D>(t, normal, mu);
+            // The share of the tangential velocity the wall holds: all of it while it sticks,
+            // none on a frictionless wall (the mirror image).
+            const Vec<D> un = u.dot(normal) * normal;
+            mirrored = -un + (1.0 - 2.0 * held) * (u - un);
+        } else if (!noSlip) {
             // Free slip: only the normal components reverse, so the wall adds no shear, and its
             // stress carries the normal traction n.sigma.n alone.
             mirrored = u - 2.0 * u.dot(normal) * normal;
@@ -341,6 +426,7 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
             t = t.cwiseProduct(nn).sum() * Tensor3::Identity();
         }
         storeTensor<D>(wcomp, i, t);
+        normals[i] = normal;
         out[i] = inPlane<D>(t) / rhoW2;
         vMirror[i] = v[i] + mirrored;
     }
@@ -396,7 +482,8 @@ void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
         const auto& set = s.walls[w];
         walls.push_back({set.position().data(), set.vector("velocity").data(),
                          set.vector("mirrorVelocity").data(), wallStressOverRho2_[w].data(),
-                         rho0_ * std::pow(scene_.dx, D), rho0_});
+                         rho0_ * std::pow(scene_.dx, D), rho0_, wallNormal_[w].data(),
+                         wallFriction_[w]});
     }
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     velocityGradient_.resize(n);
@@ -417,8 +504,12 @@ void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
         }
         for (std::size_t w = 0; w < walls.size(); ++w) {
             const NeighbourList& list = s.lists(s.self, s.firstWall + w);
-            soilNeighbours<D, PER, typename Selection::Walls>(pi, walls[w], list.begin(i),
-                                                              list.size(i), k, sums);
+            if (wallFriction_[w] >= 0)
+                soilNeighbours<D, PER, typename Selection::CoulombWalls>(
+                    pi, walls[w], list.begin(i), list.size(i), k, sums);
+            else
+                soilNeighbours<D, PER, typename Selection::Walls>(pi, walls[w], list.begin(i),
+                                                                  list.size(i), k, sums);
         }
         for (int d = 0; d < D; ++d) acc[i][d] = (sums.a[d] + g[d]) - damp * v[i][d];
         drho[i] = sums.drho;

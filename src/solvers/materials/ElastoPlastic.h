@@ -85,6 +85,8 @@ private:
                        std::size_t last);
     void addGeostaticStress(ParticleSet<D>& phase, const Dictionary& geostatic, std::size_t first,
                             std::size_t last);
+    void resolveWallFriction(const PhaseState<D>& s);
+    std::vector<Vec<D>> wallNormals(const ParticleSet<D>& wall) const;
     /// sigma / rho^2 and the artificial stress of every particle of `set` (the phase or an
     /// image set of it).
     void prepareParticleTerms(const ParticleSet<D>& set, std::vector<Mat>& stressOverRho2,
@@ -114,6 +116,9 @@ private:
     /// The image sets' (mirrors) sigma / rho^2 and artificial stress.
     std::vector<std::vector<Mat>> imageStressOverRho2_, imageArtificialStress_;
     std::vector<double> maxMu_;
+    std::vector<double> wallFriction_;            ///< mu = tan(delta) per wall set; -1: not Coulomb
+    std::vector<std::vector<Vec<D>>> wallNormal_; ///< per wall set and particle, into the soil
+    std::vector<std::vector<Vec<D>>> geometricNormal_; ///< of a Coulomb wall set, from its shape
 };
 
 } // namespace tfsph

@@ -45,6 +45,8 @@ template <int D> struct WallNeighbours {
     const Vec<D>*x, *v, *vMirror;
     const SoilMatrix<D>* S;
     double wallMass, rho0;
+    const Vec<D>* normal; ///< into the soil (a Coulomb wall's shear traction acts on that plane)
+    double friction;      ///< a Coulomb wall's mu = tan(delta)
     double mass(std::uint32_t) const { return wallMass; }
     double density(std::uint32_t) const { return rho0; }
     /// The wall's mirrored velocity: the soil shears against a no-slip wall and is only

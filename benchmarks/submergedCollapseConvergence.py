@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+"""Submerged collapse 2D: does the runout converge? Three spacings, loose and dense, to 0.6 s.
+
+    benchmarks/submergedCollapseConvergence.py [--dx 0.01,0.005,0.0025] [--end-time 0.6]
+        [--write-interval 0.1] [--config 2p] [--reuse] [--out benchmarks/results/submergedCollapseConvergence]
+
+Copies tutorials/submergedCollapse2D loose (phi_s0 = 0.55) and dense (0.60) at each spacing, as
+benchmarks/submergedCollapse2D.py does, and runs each once to END_TIME (the tutorial's 0.6 s),
+writing every WRITE_INTERVAL. At every write time it measures, from the soil particles
+(tfsphToCsv), four runouts of the column (H0 = W0 = 0.05 m) beyond its start:
+  - gain: the farthest soil particle's x minus its x at t = 0 (the tutorial's metric), which a
+    thin tail of single particles sets;
+  - toe: the largest x where the soil is at least TOE_THICKNESS thick (thickness = the soil area
+    in a vertical strip dx wide, over dx: count x dx), minus the same at t = 0;
+  - centroid: the shift of the soil's centre of mass in x (every particle of a case has the same
+    mass);
+  - top: the fall of the column's top at the wall (the highest particle within 0.01 m of it).
+For each metric and packing at END_TIME the table gives the values per dx, the differences of
+successive spacings and the observed order log2(|d1| / |d2|) where both differences are above
+round-off. Writes <out>.csv (every write time and run), <out>.md and <out>.png.
+"""
+import argparse
+import csv
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import damBreak2D as h  # noqa: E402  (set_key, solver_run, child_env, write_csv, machine_info)
+from granularCollapse2D import snapshot_build  # noqa: E402
+from submergedCollapse2D import PACKINGS, make_case  # noqa: E402
+
+TOE_THICKNESS = 0.015  # [m], 0.3 H0: resolved by two rows at dx = 10 mm
+METRICS = ("gain", "toe", "centroid", "top")
+
+
+def soil(bindir, case, t):
+    """The soil particles' (x, y) at write time t."""
+    out = case / "postProcessing" / f"soil_{t:g}.csv"
+    out.parent.mkdir(exist_ok=True)
+    cmd = [str(bindir / "tfsphToCsv"), "-case", str(case), "--block", "soil", "--output", str(out),
+           "--time", repr(t)]
+    subprocess.run(cmd, env=h.child_env(bindir), check=True, stdout=subprocess.DEVNULL)
+    with open(out) as f:
+        return [(float(r["x"]), float(r["y"])) for r in csv.DictReader(f)]
+
+
+def toe(points, dx):
+    """Largest x (on a 0.1 dx grid) whose strip of width dx holds soil TOE_THICKNESS thick."""
+    xs = sorted(p[0] for p in points)
+    best, x, step = 0.0, 0.0, 0.1 * dx
+    lo = hi = 0
+    while x <= xs[-1] + dx:
+        while lo < len(xs) and xs[lo] < x - 0.5 * dx:
+            lo += 1
+        while hi < len(xs) and xs[hi] < x + 0.5 * dx:
+            hi += 1
+        if (hi - lo) * dx >= TOE_THICKNESS:
+            best = x
+        x += step
+    return best
+
+
+def measures(points, dx):
+    near_wall = [y for x, y in points if x < 0.01]
+    return {"gain": max(x for x, _ in points), "toe": toe(points, dx),
+            "centroid": sum(x for x, _ in points) / len(points), "top": -max(near_wall)}
+
+
+def run_case(args, case, dx, packing):
+    if args.reuse and (case / "log.tfsphSolver").exists() and "End" in (case / "log.tfsphSolver").read_text():
+        r = {"solver_wall_s": float("nan"), "particles": 0, "steps": 0}
+    else:
+        r = h.solver_run(args.bindir, case, args.config)
+    start = measures(soil(args.bindir, case, 0.0), dx)
+    rows = []
+    n = round(args.end_time / args.write_interval)
+    for k in range(1, n + 1):
+        t = round(k * args.write_interval, 10)
+        m = measures(soil(args.bindir, case, t), dx)
+        row = {"dx": dx, "packing": packing, "t": t, "particles": r["particles"], "steps": r["steps"],
+               "solver_wall_s": r["solver_wall_s"]}
+        row.update({f"{k}_m": m[k] - start[k] for k in METRICS})
+        rows.append(row)
+    last = rows[-1]
+    print(f"  dx {dx:g} {packing}: {r['steps']} steps, {r['solver_wall_s']:.1f} s; at {last['t']:g} s "
+          + ", ".join(f"{k} {1e3 * last[k + '_m']:.2f} mm" for k in METRICS), flush=True)
+    return rows
+
+
+def convergence(rows, dxs, end):
+    """Per metric and packing at t = end: values by dx (coarse first), differences, order."""
+    out = []
+    for packing in PACKINGS:
+        for k in METRICS:
+            v = [next(r[f"{k}_m"] for r in rows if r["dx"] == dx and r["packing"] == packing
+                      and abs(r["t"] - end) < 1e-9) for dx in dxs]
+            d = [v[i + 1] - v[i] for i in range(len(v) - 1)]
+            order = (math.log2(abs(d[-2]) / abs(d[-1])) if len(d) >= 2 and abs(d[-1]) > 1e-7
+                     and abs(d[-2]) > 1e-7 else float("nan"))
+            out.append({"packing": packing, "metric": k, "values": v, "differences": d, "order": order})
+    return out
+
+
+def write_markdown(path, args, info, dxs, conv, rows, total_s):
+    dx_head = " | ".join(f"dx = {1e3 * dx:g} mm" for dx in dxs)
+    diff_head = " | ".join(f"{1e3 * a:g}→{1e3 * b:g}" for a, b in zip(dxs, dxs[1:]))
+    lines = [f"# Submerged collapse: runout against resolution, t = {args.end_time:g} s", "",
+             f"Machine: {info.get('cpu', '?')}; build {info.get('build', '?')}; config {args.config}; "
+             f"{total_s / 60:.1f} min in all. Runouts in mm beyond the start (see the script's docstring).", "",
+             f"| packing | metric | {dx_head} | differences {diff_head} | observed order |",
+             "|---|---|" + "---:|" * len(dxs) + "---:|" * (len(dxs) - 1) + "---:|"]
+    for c in conv:
+        vals = " | ".join(f"{1e3 * v:.2f}" for v in c["values"])
+        diffs = " | ".join(f"{1e3 * d:+.2f}" for d in c["differences"])
+        order = "–" if math.isnan(c["order"]) else f"{c['order']:.2f}"
+        lines.append(f"| {c['packing']} | {c['metric']} | {vals} | {diffs} | {order} |")
+    lines += ["", "| dx [mm] | packing | particles | steps | solver wall [s] |", "|---:|---|---:|---:|---:|"]
+    for dx in dxs:
+        for p in PACKINGS:
+            r = next(r for r in rows if r["dx"] == dx and r["packing"] == p)
+            lines.append(f"| {1e3 * dx:g} | {p} | {r['particles']} | {r['steps']} | {r['solver_wall_s']:.1f} |")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def plot(path, dxs, rows):
+    fig, axes = plt.subplots(1, len(METRICS), figsize=(4.2 * len(METRICS), 3.8))
+    for ax, k in zip(axes, METRICS):
+        for dx, colour in zip(dxs, ("tab:red", "tab:orange", "tab:blue", "tab:green")):
+            for p, style in zip(PACKINGS, ("-", "--")):
+                sel = [r for r in rows if r["dx"] == dx and r["packing"] == p]
+                ax.plot([0] + [r["t"] for r in sel], [0] + [1e3 * r[f"{k}_m"] for r in sel], style, color=colour,
+                        marker="o", ms=3, label=f"{p}, dx {1e3 * dx:g} mm")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(f"{k} [mm]")
+        ax.set_title({"gain": "farthest particle", "toe": f"toe at {1e3 * TOE_THICKNESS:g} mm thickness",
+                      "centroid": "centre of mass", "top": "fall of the top at the wall"}[k])
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=str(HERE.parent / "build"))
+    ap.add_argument("--dx", default="0.01,0.005,0.0025", help="particle spacings, coarse first [m]")
+    ap.add_argument("--end-time", type=float, default=0.6, help="endTime of every run [s]")
+    ap.add_argument("--write-interval", type=float, default=0.1, help="[s]")
+    ap.add_argument("--config", default="2p", help="threads, p = OMP_WAIT_POLICY=passive")
+    ap.add_argument("--reuse", action="store_true", help="measure finished runs again without rerunning them")
+    ap.add_argument("--out", default=str(HERE / "results" / "submergedCollapseConvergence"))
+    args = ap.parse_args()
+    t0 = time.time()
+    work = HERE / "runs" / "scc"
+    args.bindir = work / "bin"
+    info = dict(h.machine_info(), build=snapshot_build(Path(args.build), args.bindir))
+    dxs = [float(x) for x in args.dx.split(",")]
+    rows = []
+    for dx in dxs:
+        for p in PACKINGS:
+            case = work / f"dx{dx:g}_{p}"
+            if not (args.reuse and case.exists()):
+                make_case(case, dx, p, args.end_time)
+                h.set_key(case / "system" / "controlDict", "writeInterval", f"{args.write_interval:g}")
+            rows += run_case(args, case, dx, p)
+    conv = convergence(rows, dxs, rows[-1]["t"])
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    h.write_csv(out.with_name(out.name + ".csv"), rows)
+    write_markdown(out.with_name(out.name + ".md"), args, info, dxs, conv, rows, time.time() - t0)
+    plot(out.with_name(out.name + ".png"), dxs, rows)
+    print(out.with_name(out.name + ".md").read_text())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,141 @@
+// Coulomb friction of the soil on a wall set (boundaryCondition wallFriction: Coulomb; issue 12).
+// A block of soil, 0.1 m x 0.04 m (dx = 5 mm), on a floor that is periodic along x, under
+// gravity tilted by theta from the floor's normal; no artificial viscosity against the wall.
+// Reference: a rigid block on an incline, whose centre of mass accelerates along the floor at
+// g (sin theta - mu cos theta) when tan(theta) > mu (mu = tan(delta), the wall friction angle)
+// and stays at rest otherwise.
+// Metric: the mean acceleration of the block's centre of mass over 0.1-0.3 s (after the waves of
+// the sudden loading have spread).
+// - Sliding: a Drucker-Prager block (friction angle 40 deg, so it slides on the wall rather than
+//   shearing inside) at theta = 30 deg, delta = 20 deg: within 5 % of 1.81 m/s^2 (measured
+//   -0.7 %; with wall normals towards the soil, which tilt at the block's free ends, -10 %).
+// - Frictionless (delta = 0): within 2 % of g sin theta = 4.90 m/s^2 (measured -1.4 %): the
+//   contact takes the soil particle's own shear out of the pair, which a smooth wall's
+//   symmetric sum would pass on (the earlier smooth wall held the block).
+// - Held: an elastic block at theta = 10 deg, delta = 20 deg: its speed along the floor at 0.3 s
+//   below 1 % of what it would reach without friction (g sin theta t = 0.51 m/s). (A Drucker-
+//   Prager block spreads at its free ends as it settles, 1-3 % of that on any wall.)
+// The default frictionAngle, the soil's own, gives the explicit angle's run bit for bit.
+
+#include "io/Case.h"
+#include "solvers/Scene.h"
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+#include "ThreadSupport.h"
+
+#include <cmath>
+
+using namespace tfsph;
+
+namespace {
+
+constexpr double kG = 9.81, kDelta = 20.0;
+
+std::string blockCase(const std::string& name, double theta, const std::string& law,
+                      const std::string& friction) {
+    const std::string dir = test::scratchDir(name);
+    const double t = theta * M_PI / 180.0;
+    test::writeFile(dir, "system/controlDict",
+                    "application: tfsphSolver\nendTime: 0.3\nwriteInterval: 0.3\n");
+    test::writeFile(dir, "system/sphSchemes",
+                    "phases:\n  soil:\n    artificialViscosity: {type: Monaghan, alpha: 0.1, "
+                    "walls: false}\n");
+    test::writeFile(dir, "constant/phaseProperties",
+                    fmt::format("gravity: [{}, {}]\nphases:\n  soil:\n    material: elastoPlastic\n"
+                                "    rho0: 2000\n    law: {}\n",
+                                kG * std::sin(t), -kG * std::cos(t), law));
+    test::writeFile(dir, "constant/geometry",
+                    "dimension: 2\nparticleSpacing: 0.005\n"
+                    "domain: {min: [0, -0.03], max: [0.4, 0.1]}\n"
+                    "blocks:\n  - {name: block, phase: soil, shape: box, min: [0.1, 0], max: "
+                    "[0.2, 0.04]}\n"
+                    "walls:\n  - {name: floor, shape: box, min: [0, -0.02], max: [0.4, 0]}\n");
+    test::writeFile(
+        dir, "constant/boundaryConditions",
+        fmt::format("periodic: [x]\nfloor: {{type: dynamic, noSlip: false, wallFriction: {}}}\n",
+                    friction));
+    return dir;
+}
+
+const std::string kElastic = "{type: linearElastic, E: 5.0e6, nu: 0.3}";
+const std::string kSoil =
+    "{type: DruckerPragerNonAssociated, E: 5.0e6, nu: 0.3, frictionAngle: 40}";
+const std::string kCoulomb = fmt::format("{{type: Coulomb, frictionAngle: {}}}", kDelta);
+
+struct Slide {
+    double v1, v3;           ///< the centre of mass's speed along the floor at 0.1 s and the end
+    test::FieldsById fields; ///< the soil at the end
+};
+
+Slide slide(const std::string& dir, double end = 0.3) {
+    Case c(dir);
+    Scene<2> s(c);
+    auto meanVx = [&] {
+        double sum = 0;
+        for (const auto& v : s.phase().vector("velocity")) sum += v[0];
+        return sum / s.phase().size();
+    };
+    Slide out{};
+    double t = 0;
+    while (t < 0.1) t += s.advance(0.1 - t);
+    out.v1 = meanVx();
+    while (t < end) t += s.advance(end - t);
+    out.v3 = meanVx();
+    out.fields = test::fieldsById(s.phase());
+    return out;
+}
+
+TEST(WallFriction, BlockSlidesDownAnInclineAgainstCoulombFriction) {
+    const double theta = 30.0 * M_PI / 180.0, mu = std::tan(kDelta * M_PI / 180.0);
+    const double ref = kG * (std::sin(theta) - mu * std::cos(theta));
+    const Slide r = slide(blockCase("frictionSlides", 30.0, kSoil, kCoulomb));
+    const double a = (r.v3 - r.v1) / 0.2;
+    std::printf(
+        "theta 30 deg: v %.4g, %.4g m/s at 0.1, 0.3 s; a = %.4f m/s^2, reference %.4f (%+.2f %%)\n",
+        r.v1, r.v3, a, ref, 100 * (a / ref - 1));
+    EXPECT_NEAR(a, ref, 0.05 * ref);
+}
+
+TEST(WallFriction, FrictionlessWallLetsTheBlockSlideFreely) {
+    const double theta = 30.0 * M_PI / 180.0, ref = kG * std::sin(theta);
+    const Slide r =
+        slide(blockCase("frictionless", 30.0, kSoil, "{type: Coulomb, frictionAngle: 0}"));
+    const double a = (r.v3 - r.v1) / 0.2;
+    std::printf("theta 30 deg, delta 0: a = %.4f m/s^2, g sin theta %.4f (%+.2f %%)\n", a, ref,
+                100 * (a / ref - 1));
+    EXPECT_NEAR(a, ref, 0.02 * ref);
+}
+
+TEST(WallFriction, BlockHeldBelowTheFrictionAngle) {
+    const Slide r = slide(blockCase("frictionHolds", 10.0, kElastic, kCoulomb));
+    const double free = kG * std::sin(10.0 * M_PI / 180.0) * 0.3;
+    std::printf("theta 10 deg: v = %.3g m/s at 0.1 s, %.3g m/s at 0.3 s (frictionless %.3f)\n",
+                r.v1, r.v3, free);
+    EXPECT_LT(std::abs(r.v3), 0.01 * free);
+}
+
+TEST(WallFriction, DefaultAngleIsTheSoilsOwn) {
+    const std::string dp = fmt::format(
+        "{{type: DruckerPragerNonAssociated, E: 5.0e6, nu: 0.3, frictionAngle: {}}}", kDelta);
+    const Slide own = slide(blockCase("frictionOwn", 30.0, dp, "{type: Coulomb}"), 0.12);
+    const Slide given = slide(blockCase("frictionGiven", 30.0, dp, kCoulomb), 0.12);
+    test::expectBitwiseEqual(own.fields, given.fields);
+}
+
+TEST(WallFriction, ElasticSoilWithoutAnAngleIsRefused) {
+    const std::string dir = blockCase("frictionNoAngle", 30.0, kElastic, "{type: Coulomb}");
+    try {
+        Case c(dir);
+        Scene<2> s(c);
+        s.advance(1e-3);
+        FAIL() << "expected an error";
+    } catch (const std::exception& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("floor"), std::string::npos) << what;
+        EXPECT_NE(what.find("frictionAngle"), std::string::npos) << what;
+    }
+}
+
+} // namespace
