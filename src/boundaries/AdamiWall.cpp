@@ -5,11 +5,8 @@
 namespace tfsph {
 
 AdamiWall::AdamiWall(const Dictionary& dict) {
-    interaction_.clampDensity = dict.get<bool>("clampDensity");
-    interaction_.noSlip = dict.get<bool>("noSlip");
+    interaction_ = readWallInteraction(dict);
     interaction_.extrapolatePressure = true;
-    interaction_.friction =
-        Registry<WallFriction>::instance().create(dict.sub("wallFriction"))->coefficients();
 }
 
 TFSPH_REGISTER(BoundaryCondition, AdamiWall, "adami",

@@ -41,6 +41,10 @@ struct WallInteraction {
     WallFrictionCoefficients friction; ///< how the soil slides on the wall (wallFriction)
 };
 
+/// The keys every fixed wall condition takes (dynamic, adami, overflow): clampDensity, noSlip
+/// and the soil's wallFriction.
+WallInteraction readWallInteraction(const Dictionary& dict);
+
 /// What a condition may change before a step.
 template <int D> struct BoundaryStep {
     std::vector<std::string> phaseNames;

@@ -5,10 +5,7 @@
 namespace tfsph {
 
 DynamicBoundary::DynamicBoundary(const Dictionary& dict) {
-    interaction_.clampDensity = dict.get<bool>("clampDensity");
-    interaction_.noSlip = dict.get<bool>("noSlip");
-    interaction_.friction =
-        Registry<WallFriction>::instance().create(dict.sub("wallFriction"))->coefficients();
+    interaction_ = readWallInteraction(dict);
 }
 
 TFSPH_REGISTER(BoundaryCondition, DynamicBoundary, "dynamic",

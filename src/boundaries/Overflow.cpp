@@ -11,10 +11,7 @@
 namespace tfsph {
 
 Overflow::Overflow(const Dictionary& dict) {
-    interaction_.clampDensity = dict.get<bool>("clampDensity");
-    interaction_.noSlip = dict.get<bool>("noSlip");
-    interaction_.friction =
-        Registry<WallFriction>::instance().create(dict.sub("wallFriction"))->coefficients();
+    interaction_ = readWallInteraction(dict);
     planeEntries_ = dict.list("removeBeyond");
     if (planeEntries_.empty())
         dict.fail("removeBeyond", "an overflow needs at least one plane {point: [...], normal: "

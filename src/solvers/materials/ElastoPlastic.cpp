@@ -363,9 +363,9 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
     const auto wcomp = stressColumns<D>(set);
     auto& out = wallStressOverRho2_[w];
     auto& normals = wallNormal_[w];
-    normals.resize(x.size());
     const bool noSlip = s.wallInteraction[w].noSlip;
     const double mu = wallFriction_[w];
+    normals.resize(mu >= 0 ? x.size() : 0);
     if (mu >= 0 && geometricNormal_[w].size() != x.size()) geometricNormal_[w] = wallNormals(set);
     const auto& geometric = geometricNormal_[w];
     const double R2 = kernel().radius2(), rhoW2 = rho0_ * rho0_;
@@ -426,7 +426,7 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
             t = t.cwiseProduct(nn).sum() * Tensor3::Identity();
         }
         storeTensor<D>(wcomp, i, t);
-        normals[i] = normal;
+        if (mu >= 0) normals[i] = normal;
         out[i] = inPlane<D>(t) / rhoW2;
         vMirror[i] = v[i] + mirrored;
     }

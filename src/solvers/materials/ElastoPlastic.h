@@ -117,7 +117,7 @@ private:
     std::vector<std::vector<Mat>> imageStressOverRho2_, imageArtificialStress_;
     std::vector<double> maxMu_;
     std::vector<double> wallFriction_;            ///< mu = tan(delta) per wall set; -1: not Coulomb
-    std::vector<std::vector<Vec<D>>> wallNormal_; ///< per wall set and particle, into the soil
+    std::vector<std::vector<Vec<D>>> wallNormal_; ///< of a Coulomb wall set, into the soil
     std::vector<std::vector<Vec<D>>> geometricNormal_; ///< of a Coulomb wall set, from its shape
 };
 
