@@ -54,6 +54,10 @@ EXPERIMENT = ROOT / "tests" / "data" / "granularCollapse_Bui2008_surface.csv"
 VARIANTS = {  # name: (file, old text, new text) edits of the tutorial's dictionaries
     "base": [],
     "noWallViscosity": [("system/sphSchemes", "alpha: 0.1, beta: 0.0}", "alpha: 0.1, beta: 0.0, walls: false}")],
+    "coulomb": [("constant/boundaryConditions", "noSlip: true}", "noSlip: true, wallFriction: {type: Coulomb}}"),
+                ("system/sphSchemes", "alpha: 0.1, beta: 0.0}", "alpha: 0.1, beta: 0.0, walls: false}")],
+    "coulombWallViscosity": [("constant/boundaryConditions", "noSlip: true}",
+                              "noSlip: true, wallFriction: {type: Coulomb}}")],
     "heavySoft": [("constant/phaseProperties", "rho0: 2040 ", "rho0: 2650 "),
                   ("constant/phaseProperties", "E: 5.84e6 ", "E: 0.84e6 ")],
 }

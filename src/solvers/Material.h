@@ -87,6 +87,9 @@ public:
     virtual void stateChanged(PhaseState<D>& s) = 0;
     /// "acceleration", "densityRate" and the rates of integratedScalars() at the current state.
     virtual void computeRates(PhaseState<D>& s) = 0;
+    /// After every phase's rates and every interaction's: the forces that the particle's whole
+    /// acceleration bounds (a wall's static friction) act on it.
+    virtual void constrainRates(PhaseState<D>& /*s*/) {}
     /// Whether the phase shifts its particles after each step (a shifting model), and the
     /// shift itself after a step of dt, on lists and images that hold the phase as it now is.
     virtual bool shifts() const { return false; }

@@ -375,6 +375,10 @@ template <int D> void Scene<D>::computeRates() {
         CoupledState<D> s = coupled(k);
         interactions_[k].model->addRates(s);
     }
+    for (std::size_t k = 0; k < phases_.size(); ++k) {
+        PhaseState<D> s = state(k);
+        phases_[k].material->constrainRates(s);
+    }
 }
 
 template <int D> double Scene<D>::stableTimeStep() const {

@@ -34,7 +34,7 @@ namespace {
 constexpr double kG = 9.81, kDelta = 20.0;
 
 std::string blockCase(const std::string& name, double theta, const std::string& law,
-                      const std::string& friction) {
+                      const std::string& friction, double height = 0.04) {
     const std::string dir = test::scratchDir(name);
     const double t = theta * M_PI / 180.0;
     test::writeFile(dir, "system/controlDict",
@@ -47,11 +47,13 @@ std::string blockCase(const std::string& name, double theta, const std::string& 
                                 "    rho0: 2000\n    law: {}\n",
                                 kG * std::sin(t), -kG * std::cos(t), law));
     test::writeFile(dir, "constant/geometry",
-                    "dimension: 2\nparticleSpacing: 0.005\n"
-                    "domain: {min: [0, -0.03], max: [0.4, 0.1]}\n"
-                    "blocks:\n  - {name: block, phase: soil, shape: box, min: [0.1, 0], max: "
-                    "[0.2, 0.04]}\n"
-                    "walls:\n  - {name: floor, shape: box, min: [0, -0.02], max: [0.4, 0]}\n");
+                    fmt::format("dimension: 2\nparticleSpacing: 0.005\n"
+                                "domain: {{min: [0, -0.03], max: [0.4, 0.1]}}\n"
+                                "blocks:\n  - {{name: block, phase: soil, shape: box, min: [0.1, "
+                                "0], max: [0.2, {}]}}\n"
+                                "walls:\n  - {{name: floor, shape: box, min: [0, -0.02], max: "
+                                "[0.4, 0]}}\n",
+                                height));
     test::writeFile(
         dir, "constant/boundaryConditions",
         fmt::format("periodic: [x]\nfloor: {{type: dynamic, noSlip: false, wallFriction: {}}}\n",
@@ -114,6 +116,37 @@ TEST(WallFriction, BlockHeldBelowTheFrictionAngle) {
     std::printf("theta 10 deg: v = %.3g m/s at 0.1 s, %.3g m/s at 0.3 s (frictionless %.3f)\n",
                 r.v1, r.v3, free);
     EXPECT_LT(std::abs(r.v3), 0.01 * free);
+}
+
+TEST(WallFriction, ALayerOneParticleThickStopsAtMuG) {
+    // A single row of particles, thrown along a level floor at v0: its own stress carries no
+    // shear, so only a contact held by the row's weight can stop it (before the contact's
+    // friction came from that weight, such a row slid on undamped). Reference: a block sliding
+    // on a level floor, v = v0 - mu g t until it stops at v0 / (mu g) = 0.084 s. Metric: the mean
+    // deceleration over 0-0.05 s within 5 % of mu g, and at 0.15 s at rest (below 1 % of v0).
+    const double mu = std::tan(kDelta * M_PI / 180.0), v0 = 0.3;
+    Case c(blockCase("frictionLayer", 0.0, kSoil, kCoulomb, 0.005));
+    Scene<2> s(c);
+    auto& v = s.phase().vector("velocity");
+    ASSERT_EQ(v.size(), 20u);
+    for (auto& vi : v) vi[0] = v0;
+    auto meanVx = [&] {
+        double sum = 0;
+        for (const auto& vi : v) sum += vi[0];
+        return sum / v.size();
+    };
+    auto runTo = [&](double end) {
+        for (double t = s.time(); t < end;) t += s.advance(end - t);
+    };
+    runTo(0.05);
+    const double a = (v0 - meanVx()) / 0.05;
+    runTo(0.15);
+    const double rest = std::abs(meanVx());
+    std::printf("layer: deceleration %.4f m/s^2 over 0-0.05 s, mu g %.4f (%+.2f %%); %.2g m/s at "
+                "0.15 s\n",
+                a, mu * kG, 100 * (a / (mu * kG) - 1), rest);
+    EXPECT_NEAR(a, mu * kG, 0.05 * mu * kG);
+    EXPECT_LT(rest, 0.01 * v0);
 }
 
 TEST(WallFriction, DefaultAngleIsTheSoilsOwn) {

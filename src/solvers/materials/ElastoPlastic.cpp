@@ -15,6 +15,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -488,6 +490,9 @@ void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     velocityGradient_.resize(n);
     maxMu_.resize(n);
+    const bool coulomb =
+        std::any_of(wallFriction_.begin(), wallFriction_.end(), [](double mu) { return mu >= 0; });
+    wallContact_.resize(coulomb ? n : 0);
     const NeighbourList& own = s.lists(s.self, s.self);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -516,11 +521,28 @@ void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
         for (int a = 0; a < D; ++a)
             for (int b = 0; b < D; ++b) velocityGradient_[i](a, b) = sums.gradV[a][b];
         maxMu_[i] = sums.mu;
+        if (coulomb)
+            wallContact_[i] = {Eigen::Map<const Vec<D>>(sums.push.data()), sums.frictionBound};
         if constexpr (diffuse) {
             Tensor3& out = stressDiffusionRate_[i];
             for (int q = 0; q < L::count; ++q)
                 out(L::row[q], L::col[q]) = out(L::col[q], L::row[q]) = sums.dsigma[q];
         }
+    }
+}
+
+/// The Coulomb walls' friction (term::coulombFriction) from each particle's whole acceleration;
+/// its slip relaxes within h / c while it sticks.
+template <int D> void ElastoPlastic<D>::constrainRates(PhaseState<D>& s) {
+    if (wallContact_.empty()) return;
+    auto& acc = s.set.vector("acceleration");
+    const auto& v = s.set.vector("velocity");
+    const double rate = soundSpeed_ / kernel().h();
+    const auto n = static_cast<std::ptrdiff_t>(acc.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const WallContact& c = wallContact_[i];
+        acc[i] += term::coulombFriction<D>(acc[i], v[i], c.push, c.bound, rate);
     }
 }
 

@@ -71,6 +71,7 @@ public:
     bool integratesWallDensity() const override { return false; }
     void stateChanged(PhaseState<D>& s) override;
     void computeRates(PhaseState<D>& s) override;
+    void constrainRates(PhaseState<D>& s) override;
     double stableTimeStep(const PhaseState<D>& s) const override;
     double estimatedTimeStep() const override;
     double requestedTimeStep() const override { return requestedTimeStep_; }
@@ -119,6 +120,13 @@ private:
     std::vector<double> wallFriction_;            ///< mu = tan(delta) per wall set; -1: not Coulomb
     std::vector<std::vector<Vec<D>>> wallNormal_; ///< of a Coulomb wall set, into the soil
     std::vector<std::vector<Vec<D>>> geometricNormal_; ///< of a Coulomb wall set, from its shape
+    /// What a particle's Coulomb walls gave in the last rate evaluation (term::CoulombWallStress)
+    /// for their friction, which acts once every rate is in (constrainRates).
+    struct WallContact {
+        Vec<D> push;  ///< the walls' normal push
+        double bound; ///< mu |push|
+    };
+    std::vector<WallContact> wallContact_; ///< per particle; empty without Coulomb walls
 };
 
 } // namespace tfsph

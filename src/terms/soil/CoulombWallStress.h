@@ -6,41 +6,52 @@
 
 namespace tfsph::term {
 
-/// The stress divergence of Eq. 22 against a wall with Coulomb friction: dv_i/dt += m_w P .
-/// grad_i W with the pair's stress P = sigma_i / rho_i^2 + sigma_w / rho_w^2 (sigma_w the wall's
-/// Adami stress) whose shear traction on the wall's plane, tau = P n - (n.P.n) n (n the wall
-/// particle's normal, into the soil), is bounded by mu max(-n.P.n, 0): beyond the bound, P loses
-/// S(tau - tau_c), S(a) = n a^T + a n^T. Below it the wall is the rough wall of `none`; at
-/// mu = 0 the pair carries no shear at all, neither the wall's half nor the soil particle's own
-/// (which the symmetric sum would otherwise pass to any wall). A pair in tension (n.P.n > 0)
-/// loses its normal part too: the contact holds no tension, which would otherwise let the
-/// compressed pairs beside it carry more friction than mu times the net normal force.
+/// The stress divergence of Eq. 22 against a wall with Coulomb friction, its normal part: the
+/// pair's stress P = sigma_i / rho_i^2 + sigma_w / rho_w^2 (sigma_w the wall's Adami stress)
+/// acts through its normal traction on the wall's plane alone, n.P.n (n the wall particle's
+/// normal, into the soil), and holds no tension: dv_i/dt += m_w min(n.P.n, 0) (n . grad_i W) n.
+/// The wall's shear is the contact's friction (coulombFriction), bounded by mu times the push
+/// summed here: a particle alone on the floor, whose own stress carries no shear, is held by its
+/// weight as a block is.
 struct CoulombWallStress {
     static constexpr const char* name = "stress divergence, Coulomb wall (Eq. 22)";
     static constexpr unsigned reads = column::mass | column::stress;
-    static constexpr unsigned writes = sum::acceleration;
+    static constexpr unsigned writes = sum::acceleration | sum::wallContact;
     template <int D, bool PER>
     static void add(const SoilParticle<D>& i, const WallNeighbours<D>& n, std::uint32_t j,
                     const SoilPairGeometry<D>& p, const SoilConstants<D, PER>&,
                     SoilAccumulator<D>& acc) {
         const Vec<D>& nj = n.normal[j];
-        SoilMatrix<D> P = i.S + n.S[j];
-        const Vec<D> traction = P * nj;
-        const double normal = nj.dot(traction);
-        const Vec<D> tau = traction - normal * nj;
-        const double magnitude = tau.norm(), bound = n.friction * std::max(-normal, 0.0);
-        if (magnitude > bound) {
-            const Vec<D> excess = (1.0 - bound / magnitude) * tau;
-            P -= nj * excess.transpose() + excess * nj.transpose();
+        const SoilMatrix<D> P = i.S + n.S[j];
+        const double normal = std::min(nj.dot(P * nj), 0.0); // a contact pulls nothing
+        double ng = 0.0;
+        for (int d = 0; d < D; ++d) ng += nj[d] * p.gw[d];
+        const double push = n.mass(j) * normal * ng;
+        for (int d = 0; d < D; ++d) {
+            acc.a[d] += push * nj[d];
+            acc.push[d] += push * nj[d];
         }
-        if (normal > 0) P -= normal * (nj * nj.transpose()); // a contact pulls nothing
-        const double mj = n.mass(j);
-        for (int a = 0; a < D; ++a) {
-            double s = 0.0;
-            for (int b = 0; b < D; ++b) s += P(a, b) * p.gw[b];
-            acc.a[a] += mj * s;
-        }
+        acc.frictionBound += n.friction * push;
     }
 };
+
+/// The Coulomb walls' friction on soil particle i, from its whole acceleration `a` (every term
+/// and interaction), its velocity `slip` relative to the (fixed) walls, their normal `push` on it
+/// and the bound mu |push|: the tangential acceleration that would stop the slip within the time 1
+/// / rate, a_t + rate v_t, is taken away up to the bound. While it sticks the particle's slip
+/// relaxes within 1 / rate (h / c: a few steps, stable under the acoustic limit); while it
+/// slides the friction is mu |push| against a_t + rate v_t, which is the slip's direction as
+/// soon as the slip is more than (|a_t| / rate).
+template <int D>
+Vec<D> coulombFriction(const Vec<D>& a, const Vec<D>& slip, const Vec<D>& push, double bound,
+                       double rate) {
+    const double norm = push.norm();
+    if (!(norm > 0.0) || !(bound > 0.0)) return Vec<D>::Zero();
+    const Vec<D> n = push / norm;
+    Vec<D> demand = a + rate * slip;
+    demand -= n.dot(demand) * n;
+    const double magnitude = demand.norm();
+    return magnitude <= bound ? Vec<D>(-demand) : Vec<D>(-(bound / magnitude) * demand);
+}
 
 } // namespace tfsph::term

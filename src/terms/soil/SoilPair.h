@@ -106,6 +106,10 @@ template <int D> struct SoilAccumulator {
     std::array<std::array<double, D>, D> gradV{};
     double drho = 0.0, mu = 0.0;    ///< mu: max |h v.x / (r^2 + eta^2)| (time step)
     std::array<double, 6> dsigma{}; ///< the stress diffusion's rate
+    /// Against Coulomb walls (term::CoulombWallStress): their normal push on the particle and mu
+    /// times it, summed over the pairs.
+    std::array<double, D> push{};
+    double frictionBound = 0.0;
 };
 
 /// The fused loop of Terms over the `m` neighbours js (of `n`) of soil particle i.
