@@ -12,14 +12,17 @@ system/controlDict endTime/writeInterval, and runs:
             speed-up, peak RSS (os.wait4 rusage).
   accuracy  runs to t = 1 s (the deposit; writeInterval = endTime, as the validation test) at
             dx = 0.01, 0.005, 0.0025 m (H0/10, H0/20, H0/40; --accuracy-dx adds 0.00125 = H0/80)
-            for each variant (--variants): base (the tutorial), noWallViscosity (no artificial
-            viscosity between soil and walls: artificialViscosity walls: false), heavySoft (the
-            other published parameter set, 2650 kg/m^3 with E = 0.84 MPa). The deposit as
+            for each variant (--variants): base (the tutorial: the Coulomb contact at the soil's
+            friction angle, artificial viscosity against the walls), noWallViscosity (without that
+            viscosity: artificialViscosity walls: false), roughWall and roughWallNoViscosity (the
+            same two on the wall without a contact, wallFriction none), heavySoft (the other
+            published parameter set, 2650 kg/m^3 with E = 0.84 MPa). The deposit as
             tests/data/granularCollapse_Bui2008.md measures it (tutorials/common/granularDeposit.py):
             the 10 mm and 5 mm toes against 0.368 and 0.396 m, the farthest particle, the surface
             RMS against the experiment, the height at the wall, max |v| at the end; against dx and
             against the solver's wall time. --reuse takes a run whose case directory already holds
-            a finished log.tfsphSolver instead of running it again.
+            a finished log.tfsphSolver instead of running it again; --keep-earlier keeps the rows
+            of the results' accuracy CSV whose variant is not run now (each row names its commit).
 
 Outputs (default): benchmarks/results/granularCollapse2D_{speed,speed_runs,accuracy}.csv,
 benchmarks/results/granularCollapse2D.md, benchmarks/results/granularCollapse2D_run_info.json,
@@ -51,13 +54,13 @@ TOE10, TOE5 = 0.368, 0.396      # [m] where the experiment's deposit is 10 mm an
 TOL10, TOL5, TOL_RMS = 0.05, 0.10, 0.005   # acceptance: relative, relative, [m]
 L0, H0 = 0.2, 0.1                # [m] column of the tutorial (checked against its geometry)
 EXPERIMENT = ROOT / "tests" / "data" / "granularCollapse_Bui2008_surface.csv"
+NO_WALL_AV = ("system/sphSchemes", "alpha: 0.1, beta: 0.0}", "alpha: 0.1, beta: 0.0, walls: false}")
+ROUGH = ("constant/boundaryConditions", ", wallFriction: {type: Coulomb}}", "}")
 VARIANTS = {  # name: (file, old text, new text) edits of the tutorial's dictionaries
     "base": [],
-    "noWallViscosity": [("system/sphSchemes", "alpha: 0.1, beta: 0.0}", "alpha: 0.1, beta: 0.0, walls: false}")],
-    "coulomb": [("constant/boundaryConditions", "noSlip: true}", "noSlip: true, wallFriction: {type: Coulomb}}"),
-                ("system/sphSchemes", "alpha: 0.1, beta: 0.0}", "alpha: 0.1, beta: 0.0, walls: false}")],
-    "coulombWallViscosity": [("constant/boundaryConditions", "noSlip: true}",
-                              "noSlip: true, wallFriction: {type: Coulomb}}")],
+    "noWallViscosity": [NO_WALL_AV],
+    "roughWall": [ROUGH],
+    "roughWallNoViscosity": [ROUGH, NO_WALL_AV],
     "heavySoft": [("constant/phaseProperties", "rho0: 2040 ", "rho0: 2650 "),
                   ("constant/phaseProperties", "E: 5.84e6 ", "E: 0.84e6 ")],
 }
@@ -258,8 +261,8 @@ def plot_convergence(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2")):
+    fig, axes = plt.subplots(1, 2, figsize=(13, 4.8), gridspec_kw={"width_ratios": [1.4, 1]})
+    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2", "C1", "C4", "C5")):
         sel = sorted((r for r in rows if r["variant"] == variant), key=lambda r: r["H0_dx"])
         n = [r["H0_dx"] for r in sel]
         axes[0].plot(n, [r["toe10"] for r in sel], "-o", color=colour, label=f"{variant}: 10 mm toe")
@@ -276,7 +279,8 @@ def plot_convergence(rows, path):
         ax.set_xticks(ticks, [f"H0/{n}" for n in ticks])
         ax.set_xlabel("resolution H0 / dx")
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=6)
+    axes[0].legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    axes[1].legend(fontsize=6)
     axes[0].set_ylabel("x [m]")
     axes[1].set_ylabel("surface RMS against the experiment [mm]")
     fig.suptitle("granularCollapse2D: the deposit against resolution (t = 1 s)", fontsize=9)
@@ -290,7 +294,7 @@ def plot_accuracy(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2")):
+    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2", "C1", "C4", "C5")):
         sel = sorted((r for r in rows if r["variant"] == variant), key=lambda r: r["solver_wall_s"])
         ax.plot([r["solver_wall_s"] for r in sel], [100 * abs(r["toe10_error"]) for r in sel], "-o", color=colour,
                 label=f"{variant}: |10 mm toe error|")
@@ -338,13 +342,13 @@ def write_markdown(path, info, summary, acc, settings):
                   "the validation file, at rest (max |v| < 1e-3 m/s) included.", "",
                   h.fmt_table(["variant", "dx [m]", "H0/dx", "N", "steps", "solver wall [s]", "run", "10 mm toe [m]",
                                "5 mm toe [m]", "farthest [m]", "RMS [mm]", "height at wall [m]", "max speed [m/s]",
-                               "accepted"],
+                               "accepted", "commit"],
                               [[r["variant"], f"{r['dx']:g}", r["H0_dx"], r["particles"], r["steps"],
                                 f"{r['solver_wall_s']:.0f}", r["config"],
                                 f"{r['toe10']:.4f} ({100 * r['toe10_error']:+.1f} %)",
                                 f"{r['toe5']:.4f} ({100 * r['toe5_error']:+.1f} %)", f"{r['farthest']:.4f}",
                                 f"{r['rms_mm']:.2f}", f"{r['height_at_wall']:.4f}", f"{r['vmax_end']:.2g}",
-                                "yes" if r["accepted"] else "no"] for r in acc]), ""]
+                                "yes" if r["accepted"] else "no", str(r.get("commit", ""))] for r in acc]), ""]
     path.write_text("\n".join(lines))
 
 
@@ -356,6 +360,8 @@ def main():
     ap.add_argument("--accuracy-dx", default="0.01,0.005,0.0025", help="dx of the accuracy runs [m]")
     ap.add_argument("--variants", default="base,noWallViscosity,heavySoft", help=f"of {', '.join(VARIANTS)}")
     ap.add_argument("--reuse", action="store_true", help="take finished runs already in the runs directory")
+    ap.add_argument("--keep-earlier", action="store_true",
+                    help="keep the accuracy CSV's rows of the variants not run now")
     ap.add_argument("--threads", default="1p,2p", help="speed configurations (as damBreak2D.py; p = passive)")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--speed-timeout", type=float, default=300.0)
@@ -408,6 +414,10 @@ def main():
         acc = h.read_csv(acc_csv) if acc_csv.exists() else []
     else:
         acc = accuracy_phase(args, runs_dir)
+        for r in acc:
+            r["commit"] = info["commit"]
+        if args.keep_earlier and acc_csv.exists():
+            acc = [r for r in h.read_csv(acc_csv) if r["variant"] not in args.variants] + acc
         h.write_csv(acc_csv, acc)
 
     settings = (f"Case: `tutorials/granularCollapse2D` as it was when the runs were made ({describe_case(runs_dir)}); "

@@ -2,9 +2,9 @@
 // How the soil meets a wall set in the tangential direction (constant/boundaryConditions
 // <wall set>.wallFriction). `none`: the wall carries the soil's extrapolated stress and a
 // mirrored velocity (no-slip or free slip by the condition's noSlip). `Coulomb`: a friction
-// contact, mu = tan(delta): each soil-wall pair's shear traction on the wall's plane is bounded by
-// mu times its normal one and the pair holds no tension (term::CoulombWallStress); below the
-// bound the wall is rough, at mu = 0 the pair carries no shear. A model supplies the
+// contact, mu = tan(delta): the soil-wall pairs carry their normal traction alone and no tension
+// (term::CoulombWallStress), and each particle's friction, bounded by mu times the wall's push
+// on it, acts once every other force is in (term::coulombFriction). A model supplies the
 // coefficients; the soil's material evaluates the contact.
 
 #include <limits>
