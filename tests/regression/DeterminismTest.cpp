@@ -69,6 +69,13 @@ TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsSoil2D) {
     expectOneChecksum(test::soilColumn("checksumSoil2D", 2), 100);
 }
 
+TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsSoilOnCoulombWalls2D) {
+    const std::string dir = test::soilColumn("checksumSoilCoulomb2D", 2);
+    test::setKey(dir, "constant/boundaryConditions", "walls",
+                 "{type: dynamic, wallFriction: {type: Coulomb}}");
+    expectOneChecksum(dir, 100);
+}
+
 TEST(Determinism, StateChecksumSameForThreadsAndRepeatedRunsMixture2D) {
     expectOneChecksum(test::submergedColumn("checksumMixture2D"), 100);
 }

@@ -80,6 +80,14 @@ TEST(Restart, ResumedSoilSceneIsBitwiseIdentical2D) {
     expectSameAfterRestart(test::soilColumn("restartSoil2D", 2), 23, 50);
 }
 
+// The Coulomb walls' friction acts after every rate from the restored state alone.
+TEST(Restart, ResumedSoilSceneOnCoulombWallsIsBitwiseIdentical2D) {
+    const std::string dir = test::soilColumn("restartSoilCoulomb2D", 2);
+    test::setKey(dir, "constant/boundaryConditions", "walls",
+                 "{type: dynamic, wallFriction: {type: Coulomb}}");
+    expectSameAfterRestart(dir, 23, 50);
+}
+
 TEST(Restart, ResumedSoilSceneIsBitwiseIdentical3DVerlet) {
     expectSameAfterRestart(test::soilColumn("restartSoil3D", 3), 11, 25);
 }

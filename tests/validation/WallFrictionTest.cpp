@@ -8,13 +8,14 @@
 // the sudden loading have spread).
 // - Sliding: a Drucker-Prager block (friction angle 40 deg, so it slides on the wall rather than
 //   shearing inside) at theta = 30 deg, delta = 20 deg: within 5 % of 1.81 m/s^2 (measured
-//   -0.7 %; with wall normals towards the soil, which tilt at the block's free ends, -10 %).
-// - Frictionless (delta = 0): within 2 % of g sin theta = 4.90 m/s^2 (measured -1.4 %): the
-//   contact takes the soil particle's own shear out of the pair, which a smooth wall's
+//   -2.2 %; with wall normals towards the soil, which tilt at the block's free ends, -10 %).
+// - Frictionless (delta = 0): within 2 % of g sin theta = 4.90 m/s^2 (measured -0.13 %): the
+//   contact's pairs carry no shear, not even the soil particle's own, which a smooth wall's
 //   symmetric sum would pass on (the earlier smooth wall held the block).
+// - A layer one particle thick thrown along a level floor: decelerates at mu g (measured
+//   -0.26 %) and stops.
 // - Held: an elastic block at theta = 10 deg, delta = 20 deg: its speed along the floor at 0.3 s
-//   below 1 % of what it would reach without friction (g sin theta t = 0.51 m/s). (A Drucker-
-//   Prager block spreads at its free ends as it settles, 1-3 % of that on any wall.)
+//   below 1 % of what it would reach without friction (g sin theta t = 0.51 m/s).
 // The default frictionAngle, the soil's own, gives the explicit angle's run bit for bit.
 
 #include "io/Case.h"
@@ -119,11 +120,12 @@ TEST(WallFriction, BlockHeldBelowTheFrictionAngle) {
 }
 
 TEST(WallFriction, ALayerOneParticleThickStopsAtMuG) {
-    // A single row of particles, thrown along a level floor at v0: its own stress carries no
-    // shear, so only a contact held by the row's weight can stop it (before the contact's
-    // friction came from that weight, such a row slid on undamped). Reference: a block sliding
-    // on a level floor, v = v0 - mu g t until it stops at v0 / (mu g) = 0.084 s. Metric: the mean
-    // deceleration over 0-0.05 s within 5 % of mu g, and at 0.15 s at rest (below 1 % of v0).
+    // A single row of particles, thrown along a level floor at v0: its own stress carries little
+    // shear, so only a contact held by the row's weight stops it as a block (the earlier contact,
+    // a bound on each pair's shear stress, slowed it at 2.36 m/s^2, 34 % short). Reference: a block
+    // sliding on a level floor, v = v0 - mu g t until it stops at v0 / (mu g) = 0.084 s. Metric:
+    // the mean deceleration over 0-0.05 s within 5 % of mu g, and at 0.15 s at rest (below 1 % of
+    // v0).
     const double mu = std::tan(kDelta * M_PI / 180.0), v0 = 0.3;
     Case c(blockCase("frictionLayer", 0.0, kSoil, kCoulomb, 0.005));
     Scene<2> s(c);

@@ -16,7 +16,6 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
-
 #include <cmath>
 #include <limits>
 #include <unordered_map>

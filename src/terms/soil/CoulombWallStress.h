@@ -37,11 +37,10 @@ struct CoulombWallStress {
 
 /// The Coulomb walls' friction on soil particle i, from its whole acceleration `a` (every term
 /// and interaction), its velocity `slip` relative to the (fixed) walls, their normal `push` on it
-/// and the bound mu |push|: the tangential acceleration that would stop the slip within the time 1
-/// / rate, a_t + rate v_t, is taken away up to the bound. While it sticks the particle's slip
-/// relaxes within 1 / rate (h / c: a few steps, stable under the acoustic limit); while it
-/// slides the friction is mu |push| against a_t + rate v_t, which is the slip's direction as
-/// soon as the slip is more than (|a_t| / rate).
+/// and the bound mu |push|: the tangential acceleration that would stop the slip within h / c,
+/// a_t + rate v_t (rate = c / h), is taken away up to the bound. While it sticks the slip relaxes
+/// within h / c (a few steps, stable under the acoustic limit); while it slides the friction is
+/// mu |push| against a_t + rate v_t, the slip's direction once the slip exceeds |a_t| / rate.
 template <int D>
 Vec<D> coulombFriction(const Vec<D>& a, const Vec<D>& slip, const Vec<D>& push, double bound,
                        double rate) {
