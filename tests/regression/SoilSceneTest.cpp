@@ -6,7 +6,8 @@
 //   potential (the seed paper's non-associated rule) the dense packing dilates plastically and
 //   spreads: it runs out farther than with psi in the friction angle alone;
 // - the wall slip condition matters: the same collapse on a smooth (free-slip) floor runs out
-//   farther than on a rough (no-slip) one;
+//   farther than on a rough (no-slip) one, and on the Coulomb contact farther at delta = 5 deg
+//   than at the soil's own angle (measured 0.3916 against 0.3753 m);
 // - the soil output: every array of the soil block reads back with VTK (stress tensor with nine
 //   components and the plane-strain zz part, mean stress = -trace/3, plastic strain, phi, psi).
 
@@ -87,11 +88,22 @@ TEST(SoilScene, LooseSoilRunsOutFartherThanDense) {
 }
 
 TEST(SoilScene, SmoothFloorRunsOutFartherThanRough) {
+    // On the wall without a contact by its noSlip, on the Coulomb contact (the tutorial's) by
+    // its friction angle.
     auto rough = collapse("floorRough"), smooth = collapse("floorSmooth");
-    test::setKey(smooth, "constant/boundaryConditions", "tank.noSlip", "false");
+    test::setKey(rough, "constant/boundaryConditions", "tank", "{type: dynamic, noSlip: true}");
+    test::setKey(smooth, "constant/boundaryConditions", "tank", "{type: dynamic, noSlip: false}");
+    auto coulombRough = collapse("floorCoulombRough"),
+         coulombSmooth = collapse("floorCoulombSmooth");
+    test::setKey(coulombSmooth, "constant/boundaryConditions", "tank.wallFriction",
+                 "{type: Coulomb, frictionAngle: 5}");
     const auto r = run(rough, 0.4), s = run(smooth, 0.4);
-    std::printf("toe: rough %.4f m, smooth %.4f m\n", r.toe, s.toe);
+    const auto cr = run(coulombRough, 0.4), cs = run(coulombSmooth, 0.4);
+    std::printf("toe: rough %.4f m, smooth %.4f m; Coulomb at the soil's angle %.4f m, at 5 deg "
+                "%.4f m\n",
+                r.toe, s.toe, cr.toe, cs.toe);
     EXPECT_GT(s.toe, r.toe + 0.01);
+    EXPECT_GT(cs.toe, cr.toe + 0.01);
 }
 
 TEST(SoilScene, OutputArraysReadBack) {
