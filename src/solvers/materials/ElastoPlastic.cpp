@@ -322,8 +322,8 @@ namespace {
 
 /// The share of the soil's shear traction on the wall's plane that a Coulomb wall holds,
 /// min(1, mu max(-n.t.n, 0) / |tau|), tau = t n - (n.t.n) n, for the soil's extrapolated stress t
-/// at a wall particle whose normal n points into the soil (term::CoulombWallStress bounds each
-/// pair's traction the same way).
+/// at a wall particle whose normal n points into the soil: the slip the mirrored velocity, and so
+/// the soil's velocity gradient, sees (the friction force itself is term::coulombFriction's).
 template <int D> double heldShare(const Tensor3& t, const Vec<D>& n, double mu) {
     const Eigen::Matrix<double, D, D> s = t.template topLeftCorner<D, D>();
     const Vec<D> traction = s * n;
