@@ -55,12 +55,14 @@ TOL10, TOL5, TOL_RMS = 0.05, 0.10, 0.005   # acceptance: relative, relative, [m]
 L0, H0 = 0.2, 0.1                # [m] column of the tutorial (checked against its geometry)
 EXPERIMENT = ROOT / "tests" / "data" / "granularCollapse_Bui2008_surface.csv"
 NO_WALL_AV = ("system/sphSchemes", "alpha: 0.1, beta: 0.0}", "alpha: 0.1, beta: 0.0, walls: false}")
+DAMPED = ("constant/boundaryConditions", "{type: Coulomb}", "{type: Coulomb, normalDamping: 1}")
 ROUGH = ("constant/boundaryConditions", ", wallFriction: {type: Coulomb}}", "}")
 VARIANTS = {  # name: (file, old text, new text) edits of the tutorial's dictionaries
     "base": [],
     "noWallViscosity": [NO_WALL_AV],
     "roughWall": [ROUGH],
     "roughWallNoViscosity": [ROUGH, NO_WALL_AV],
+    "dampedNoWallViscosity": [DAMPED, NO_WALL_AV],
     "heavySoft": [("constant/phaseProperties", "rho0: 2040 ", "rho0: 2650 "),
                   ("constant/phaseProperties", "E: 5.84e6 ", "E: 0.84e6 ")],
 }

@@ -59,7 +59,8 @@ boundaryCondition:
   mirror: {}                 # point, normal [m] required (no entry in constant/geometry)
 wallFriction:                # the soil on a wall set (boundaryCondition <set>.wallFriction)
   none: {}                   # the wall carries the soil's extrapolated stress (noSlip decides the shear)
-  Coulomb: {}                # frictionAngle delta [deg], optional: the soil's own friction angle (rough)
+  Coulomb:                   # frictionAngle delta [deg], optional: the soil's own friction angle (rough)
+    normalDamping: 0.0       # zeta [-]: the wall's normal dashpot, zeta rho c v_n (1: absorbs the soil's normal waves)
 shape:
   box: {}                    # min, max [m] required
   tank: {layers: 0, open: []}   # min, max [m] inner box; layers 0 = enough to cover the kernel support

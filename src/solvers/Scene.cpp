@@ -585,9 +585,11 @@ namespace {
 /// The soil's friction on a wall set, for the report.
 std::string frictionText(const WallFrictionCoefficients& f) {
     if (!f.coulomb) return "";
-    return std::isnan(f.frictionAngle)
-               ? ", Coulomb friction at the soil's friction angle"
-               : fmt::format(", Coulomb friction at {} deg", f.frictionAngle);
+    const std::string angle = std::isnan(f.frictionAngle) ? std::string("the soil's friction angle")
+                                                          : fmt::format("{} deg", f.frictionAngle);
+    const std::string dashpot =
+        f.normalDamping > 0 ? fmt::format(", normal damping {}", f.normalDamping) : "";
+    return fmt::format(", Coulomb friction at {}{}", angle, dashpot);
 }
 } // namespace
 

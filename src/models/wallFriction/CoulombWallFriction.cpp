@@ -10,6 +10,7 @@ CoulombWallFriction::CoulombWallFriction(const Dictionary& dict) {
     if (dict.has("frictionAngle"))
         c_.frictionAngle =
             dict.get<double>("frictionAngle", allowed::range(0.0, 90.0, false, true));
+    c_.normalDamping = dict.get<double>("normalDamping", allowed::range(0.0, 1.0, false, false));
 }
 
 TFSPH_REGISTER(WallFriction, CoulombWallFriction, "Coulomb",

@@ -9,7 +9,7 @@ namespace tfsph {
 
 class CoulombWallFriction final : public WallFriction {
 public:
-    /// Reads frictionAngle [deg], optional.
+    /// Reads frictionAngle [deg], optional, and normalDamping [-] in [0, 1].
     explicit CoulombWallFriction(const Dictionary& dict);
     WallFrictionCoefficients coefficients() const override { return c_; }
 

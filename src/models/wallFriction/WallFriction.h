@@ -17,6 +17,9 @@ struct WallFrictionCoefficients {
     bool coulomb = false;
     /// The wall friction angle delta [deg]; NaN: the soil's own friction angle (a rough wall).
     double frictionAngle = std::numeric_limits<double>::quiet_NaN();
+    /// zeta of the normal dashpot, the fraction of the soil's impedance rho c (c = sqrt(E / rho))
+    /// that the wall absorbs from the normal velocity against it; 0: none.
+    double normalDamping = 0.0;
 };
 
 class WallFriction {

@@ -484,7 +484,7 @@ void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
         walls.push_back({set.position().data(), set.vector("velocity").data(),
                          set.vector("mirrorVelocity").data(), wallStressOverRho2_[w].data(),
                          rho0_ * std::pow(scene_.dx, D), rho0_, wallNormal_[w].data(),
-                         wallFriction_[w]});
+                         wallFriction_[w], s.wallInteraction[w].friction.normalDamping});
     }
     const auto n = static_cast<std::ptrdiff_t>(x.size());
     velocityGradient_.resize(n);

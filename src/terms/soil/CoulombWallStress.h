@@ -9,7 +9,9 @@ namespace tfsph::term {
 /// The stress divergence of Eq. 22 against a wall with Coulomb friction, its normal part: the
 /// pair's stress P = sigma_i / rho_i^2 + sigma_w / rho_w^2 (sigma_w the wall's Adami stress)
 /// acts through its normal traction on the wall's plane alone, n.P.n (n the wall particle's
-/// normal, into the soil), and holds no tension: dv_i/dt += m_w min(n.P.n, 0) (n . grad_i W) n.
+/// normal, into the soil), with the wall's dashpot zeta rho c v_n (v_n = n . v_iw; Lysmer's
+/// absorbing traction at zeta = 1, on both sides of the pair as the stresses are), and holds no
+/// tension: dv_i/dt += m_w min(n.P.n + 2 zeta c v_n / rho_i, 0) (n . grad_i W) n.
 /// The wall's shear is the contact's friction (coulombFriction), bounded by mu times the push
 /// summed here: a particle alone on the floor, whose own stress carries no shear, is held by its
 /// weight as a block is.
@@ -19,13 +21,17 @@ struct CoulombWallStress {
     static constexpr unsigned writes = sum::acceleration | sum::wallContact;
     template <int D, bool PER>
     static void add(const SoilParticle<D>& i, const WallNeighbours<D>& n, std::uint32_t j,
-                    const SoilPairGeometry<D>& p, const SoilConstants<D, PER>&,
+                    const SoilPairGeometry<D>& p, const SoilConstants<D, PER>& k,
                     SoilAccumulator<D>& acc) {
         const Vec<D>& nj = n.normal[j];
         const SoilMatrix<D> P = i.S + n.S[j];
-        const double normal = std::min(nj.dot(P * nj), 0.0); // a contact pulls nothing
-        double ng = 0.0;
-        for (int d = 0; d < D; ++d) ng += nj[d] * p.gw[d];
+        double ng = 0.0, vn = 0.0;
+        for (int d = 0; d < D; ++d) {
+            ng += nj[d] * p.gw[d];
+            vn += nj[d] * p.vij[d];
+        }
+        const double dashpot = 2.0 * n.normalDamping * k.c * vn / i.rho;
+        const double normal = std::min(nj.dot(P * nj) + dashpot, 0.0); // a contact pulls nothing
         const double push = n.mass(j) * normal * ng;
         for (int d = 0; d < D; ++d) {
             acc.a[d] += push * nj[d];

@@ -47,6 +47,7 @@ template <int D> struct WallNeighbours {
     double wallMass, rho0;
     const Vec<D>* normal; ///< into the soil (a Coulomb wall's shear traction acts on that plane)
     double friction;      ///< a Coulomb wall's mu = tan(delta)
+    double normalDamping; ///< a Coulomb wall's zeta (its dashpot, zeta rho c v_n)
     double mass(std::uint32_t) const { return wallMass; }
     double density(std::uint32_t) const { return rho0; }
     /// The wall's mirrored velocity: the soil shears against a no-slip wall and is only
