@@ -415,9 +415,14 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
         if (mu >= 0) {
             const double held = heldShare<D>(t, normal, mu);
             // The share of the tangential velocity the wall holds: all of it while it sticks,
-            // none on a frictionless wall (the mirror image).
-            const Vec<D> un = u.dot(normal) * normal;
-            mirrored = -un + (1.0 - 2.0 * held) * (u - un);
+            // none on a frictionless wall (the mirror image). Normally the wall holds the soil
+            // only while the soil presses on it (a contact without tension): then it reverses
+            // the normal velocity; else it follows the soil, whose velocity gradient it would
+            // otherwise stretch into a tension that the contact does not hold and that throws
+            // the soil off the wall (an elastic block met the floor at 0.1 m/s and left at 0.8).
+            const double un = u.dot(normal);
+            const double reversed = normal.dot(inPlane<D>(t) * normal) < 0.0 ? -1.0 : 1.0;
+            mirrored = reversed * un * normal + (1.0 - 2.0 * held) * (u - un * normal);
         } else if (!noSlip) {
             // Free slip: only the normal components reverse, so the wall adds no shear, and its
             // stress carries the normal traction n.sigma.n alone.
