@@ -1,9 +1,11 @@
-// Material-point tests of the EOS models and the Martin & Moyce front metric.
+// Material-point tests of the EOS models, the wall friction models' coefficients and the Martin &
+// Moyce front metric.
 
 #include "core/Dictionary.h"
 #include "core/Registry.h"
 #include "io/MartinMoyce.h"
 #include "models/eos/EquationOfState.h"
+#include "models/wallFriction/WallFriction.h"
 
 #include <gtest/gtest.h>
 
@@ -48,6 +50,36 @@ TEST(EquationOfState, LinearAndArrayEvaluation) {
 
 TEST(EquationOfState, TaitRejectsOutOfRangeGamma) {
     EXPECT_THROW(eos("type: Tait\ngamma: 0.5"), InputError);
+}
+
+WallFrictionCoefficients wallFriction(const std::string& yaml) {
+    return Registry<WallFriction>::instance()
+        .create(Dictionary::fromString(yaml, "boundaryConditions"))
+        ->coefficients();
+}
+
+TEST(WallFriction, CoulombReadsItsAngleAndDashpot) {
+    const WallFrictionCoefficients plain = wallFriction("type: Coulomb");
+    EXPECT_TRUE(plain.coulomb);
+    EXPECT_TRUE(std::isnan(plain.frictionAngle)) << "default: the soil's own angle";
+    EXPECT_EQ(plain.normalDamping, 0.0);
+    const WallFrictionCoefficients set =
+        wallFriction("type: Coulomb\nfrictionAngle: 25\nnormalDamping: 0.5");
+    EXPECT_EQ(set.frictionAngle, 25.0);
+    EXPECT_EQ(set.normalDamping, 0.5);
+    EXPECT_FALSE(wallFriction("type: none").coulomb);
+}
+
+TEST(WallFriction, DashpotOutsideZeroToOneIsRefused) {
+    try {
+        wallFriction("type: Coulomb\nnormalDamping: 1.5");
+        FAIL() << "expected an error";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("boundaryConditions"), std::string::npos) << what;
+        EXPECT_NE(what.find("normalDamping"), std::string::npos) << what;
+        EXPECT_NE(what.find("[0, 1]"), std::string::npos) << what;
+    }
 }
 
 TEST(MartinMoyce, PerfectMatchScoresZeroAndShiftIsFound) {

@@ -8,14 +8,21 @@
 // the sudden loading have spread).
 // - Sliding: a Drucker-Prager block (friction angle 40 deg, so it slides on the wall rather than
 //   shearing inside) at theta = 30 deg, delta = 20 deg: within 5 % of 1.81 m/s^2 (measured
-//   -2.2 %; with wall normals towards the soil, which tilt at the block's free ends, -10 %).
-// - Frictionless (delta = 0): within 2 % of g sin theta = 4.90 m/s^2 (measured -0.13 %): the
+//   -2.5 %; with wall normals towards the soil, which tilt at the block's free ends, -10 %).
+// - Frictionless (delta = 0): within 2 % of g sin theta = 4.90 m/s^2 (measured -0.10 %): the
 //   contact's pairs carry no shear, not even the soil particle's own, which a smooth wall's
 //   symmetric sum would pass on (the earlier smooth wall held the block).
 // - A layer one particle thick thrown along a level floor: decelerates at mu g (measured
 //   -0.26 %) and stops.
 // - Held: an elastic block at theta = 10 deg, delta = 20 deg: its speed along the floor at 0.3 s
 //   below 1 % of what it would reach without friction (g sin theta t = 0.51 m/s).
+// - Dropped without gravity onto the floor at 0.1 m/s (the contact's normal part), restitution e
+//   = the speed it leaves at over the impact's, at 0.1 s: a layer one particle thick, which
+//   carries no waves, leaves an undamped contact at its impact speed (e = 1 within 1 %, measured
+//   1.000); the wall's dashpot normalDamping zeta takes energy, e = 0.73, 0.54, 0.33 at zeta =
+//   0.25, 0.5, 1 (decreasing, e(1) at most 0.4). An elastic block 0.04 m thick, which holds
+//   tension, leaves at no more than 5 % above its impact speed (measured 1.030; a wall that kept
+//   reversing its normal velocity as the block left stretched it and threw it off at 7.7).
 // The default frictionAngle, the soil's own, gives the explicit angle's run bit for bit.
 
 #include "io/Case.h"
@@ -27,6 +34,7 @@
 #include "ThreadSupport.h"
 
 #include <cmath>
+#include <vector>
 
 using namespace tfsph;
 
@@ -35,7 +43,7 @@ namespace {
 constexpr double kG = 9.81, kDelta = 20.0;
 
 std::string blockCase(const std::string& name, double theta, const std::string& law,
-                      const std::string& friction, double height = 0.04) {
+                      const std::string& friction, double height = 0.04, double g = kG) {
     const std::string dir = test::scratchDir(name);
     const double t = theta * M_PI / 180.0;
     test::writeFile(dir, "system/controlDict",
@@ -46,7 +54,7 @@ std::string blockCase(const std::string& name, double theta, const std::string& 
     test::writeFile(dir, "constant/phaseProperties",
                     fmt::format("gravity: [{}, {}]\nphases:\n  soil:\n    material: elastoPlastic\n"
                                 "    rho0: 2000\n    law: {}\n",
-                                kG * std::sin(t), -kG * std::cos(t), law));
+                                g * std::sin(t), -g * std::cos(t), law));
     test::writeFile(dir, "constant/geometry",
                     fmt::format("dimension: 2\nparticleSpacing: 0.005\n"
                                 "domain: {{min: [0, -0.03], max: [0.4, 0.1]}}\n"
@@ -149,6 +157,41 @@ TEST(WallFriction, ALayerOneParticleThickStopsAtMuG) {
                 a, mu * kG, 100 * (a / (mu * kG) - 1), rest);
     EXPECT_NEAR(a, mu * kG, 0.05 * mu * kG);
     EXPECT_LT(rest, 0.01 * v0);
+}
+
+/// The restitution of soil `law`, `height` thick, that meets the floor at 0.1 m/s without gravity:
+/// its mean velocity off the floor at 0.1 s (out of the walls' reach) over the impact's.
+double restitution(const std::string& name, const std::string& law, double height, double zeta) {
+    const double v0 = 0.1;
+    Case c(blockCase(
+        name, 0.0, law,
+        fmt::format("{{type: Coulomb, frictionAngle: {}, normalDamping: {}}}", kDelta, zeta),
+        height, 0.0));
+    Scene<2> s(c);
+    auto& v = s.phase().vector("velocity");
+    for (auto& vi : v) vi[1] = -v0;
+    for (double t = 0; t < 0.1;) t += s.advance(0.1 - t);
+    double sum = 0;
+    for (const auto& vi : v) sum += vi[1];
+    return sum / v.size() / v0;
+}
+
+TEST(WallFriction, NormalDampingMakesTheContactInelastic) {
+    std::vector<double> e;
+    for (double zeta : {0.0, 0.25, 0.5, 1.0}) {
+        e.push_back(restitution(fmt::format("restitution{}", zeta), kSoil, 0.005, zeta));
+        std::printf("layer: normalDamping %.2f: restitution %.3f\n", zeta, e.back());
+    }
+    EXPECT_NEAR(e[0], 1.0, 0.01);
+    for (std::size_t k = 1; k < e.size(); ++k) EXPECT_LT(e[k], e[k - 1]);
+    EXPECT_LT(e[3], 0.4);
+}
+
+TEST(WallFriction, ASoilThatHoldsTensionIsNotThrownOffTheWall) {
+    const double e = restitution("restitutionElastic", kElastic, 0.04, 0.0);
+    std::printf("elastic block: restitution %.3f\n", e);
+    EXPECT_GT(e, 0.0);
+    EXPECT_LE(e, 1.05);
 }
 
 TEST(WallFriction, DefaultAngleIsTheSoilsOwn) {
