@@ -9,9 +9,9 @@ namespace tfsph::term {
 /// The stress divergence of Eq. 22 against a wall with Coulomb friction, its normal part: the
 /// pair's stress P = sigma_i / rho_i^2 + sigma_w / rho_w^2 (sigma_w the wall's Adami stress)
 /// acts through its normal traction on the wall's plane alone, n.P.n (n the wall particle's
-/// normal, into the soil), with the wall's dashpot zeta rho c v_n (v_n = n . v_iw; Lysmer's
-/// absorbing traction at zeta = 1, on both sides of the pair as the stresses are), and holds no
-/// tension: dv_i/dt += m_w min(n.P.n + 2 zeta c v_n / rho_i, 0) (n . grad_i W) n.
+/// normal, into the soil), with the wall's dashpot zeta rho c v_n (v_n = n . v_iw; at zeta = 1
+/// the form of Lysmer's absorbing traction; on both sides of the pair as the stresses), and
+/// holds no tension: dv_i/dt += m_w min(n.P.n + 2 zeta c v_n / rho_i, 0) (n . grad_i W) n.
 /// The wall's shear is the contact's friction (coulombFriction), bounded by mu times the push
 /// summed here: a particle alone on the floor, whose own stress carries no shear, is held by its
 /// weight as a block is.
