@@ -415,16 +415,9 @@ void ElastoPlastic<D>::wallStress(PhaseState<D>& s, std::size_t w) {
         if (mu >= 0) {
             const double held = heldShare<D>(t, normal, mu);
             // The share of the tangential velocity the wall holds: all of it while it sticks,
-            // none on a frictionless wall (the mirror image). Normally the wall reverses the
-            // soil's velocity while the soil approaches it or presses on it, and follows soil
-            // that leaves it unpressed (a contact without tension): reversed, that soil's
-            // velocity gradient would stretch it into a tension that the contact does not hold
-            // and that throws it off the wall (an elastic block met the floor at 0.1 m/s and
-            // left at 0.77 m/s).
-            const double un = u.dot(normal);
-            const bool pressed = normal.dot(inPlane<D>(t) * normal) < 0.0;
-            const double reversed = pressed || un < 0.0 ? -1.0 : 1.0;
-            mirrored = reversed * un * normal + (1.0 - 2.0 * held) * (u - un * normal);
+            // none on a frictionless wall (the mirror image).
+            const Vec<D> un = u.dot(normal) * normal;
+            mirrored = -un + (1.0 - 2.0 * held) * (u - un);
         } else if (!noSlip) {
             // Free slip: only the normal components reverse, so the wall adds no shear, and its
             // stress carries the normal traction n.sigma.n alone.
