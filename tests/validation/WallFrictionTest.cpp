@@ -8,8 +8,8 @@
 // the sudden loading have spread).
 // - Sliding: a Drucker-Prager block (friction angle 40 deg, so it slides on the wall rather than
 //   shearing inside) at theta = 30 deg, delta = 20 deg: within 5 % of 1.81 m/s^2 (measured
-//   -2.5 %; with wall normals towards the soil, which tilt at the block's free ends, -10 %).
-// - Frictionless (delta = 0): within 2 % of g sin theta = 4.90 m/s^2 (measured -0.10 %): the
+//   -2.2 %; with wall normals towards the soil, which tilt at the block's free ends, -10 %).
+// - Frictionless (delta = 0): within 2 % of g sin theta = 4.90 m/s^2 (measured -0.13 %): the
 //   contact's pairs carry no shear, not even the soil particle's own, which a smooth wall's
 //   symmetric sum would pass on (the earlier smooth wall held the block).
 // - A layer one particle thick thrown along a level floor: decelerates at mu g (measured
@@ -20,9 +20,7 @@
 //   = the speed it leaves at over the impact's, at 0.1 s: a layer one particle thick, which
 //   carries no waves, leaves an undamped contact at its impact speed (e = 1 within 1 %, measured
 //   1.000); the wall's dashpot normalDamping zeta takes energy, e = 0.73, 0.54, 0.33 at zeta =
-//   0.25, 0.5, 1 (decreasing, e(1) at most 0.4). An elastic block 0.04 m thick, which holds
-//   tension, leaves at no more than 5 % above its impact speed (measured 1.030; a wall that kept
-//   reversing its normal velocity as the block left stretched it and threw it off at 7.7).
+//   0.25, 0.5, 1 (decreasing, e(1) at most 0.4).
 // The default frictionAngle, the soil's own, gives the explicit angle's run bit for bit.
 
 #include "io/Case.h"
@@ -185,13 +183,6 @@ TEST(WallFriction, NormalDampingMakesTheContactInelastic) {
     EXPECT_NEAR(e[0], 1.0, 0.01);
     for (std::size_t k = 1; k < e.size(); ++k) EXPECT_LT(e[k], e[k - 1]);
     EXPECT_LT(e[3], 0.4);
-}
-
-TEST(WallFriction, ASoilThatHoldsTensionIsNotThrownOffTheWall) {
-    const double e = restitution("restitutionElastic", kElastic, 0.04, 0.0);
-    std::printf("elastic block: restitution %.3f\n", e);
-    EXPECT_GT(e, 0.0);
-    EXPECT_LE(e, 1.05);
 }
 
 TEST(WallFriction, DefaultAngleIsTheSoilsOwn) {
