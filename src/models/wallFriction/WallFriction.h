@@ -1,8 +1,8 @@
 #pragma once
-// How the soil meets a wall set in the tangential direction (constant/boundaryConditions
-// <wall set>.wallFriction). `none`: the wall carries the soil's extrapolated stress and a
-// mirrored velocity (no-slip or free slip by the condition's noSlip). `Coulomb`: a friction
-// contact, mu = tan(delta): the soil-wall pairs carry their normal traction alone and no tension
+// How the soil meets a wall set (constant/boundaryConditions <wall set>.wallFriction). `none`:
+// the wall carries the soil's extrapolated stress and a mirrored velocity (no-slip or free slip
+// by the condition's noSlip). `Coulomb`: a friction contact, mu = tan(delta): the soil-wall
+// pairs carry their normal traction alone, with an optional normal dashpot, and no tension
 // (term::CoulombWallStress), and each particle's friction, bounded by mu times the wall's push
 // on it, acts once every other force is in (term::coulombFriction). A model supplies the
 // coefficients; the soil's material evaluates the contact.
@@ -17,8 +17,8 @@ struct WallFrictionCoefficients {
     bool coulomb = false;
     /// The wall friction angle delta [deg]; NaN: the soil's own friction angle (a rough wall).
     double frictionAngle = std::numeric_limits<double>::quiet_NaN();
-    /// zeta of the normal dashpot, the fraction of the soil's impedance rho c (c = sqrt(E / rho))
-    /// that the wall absorbs from the normal velocity against it; 0: none.
+    /// zeta of the wall's normal dashpot, a traction zeta rho c v_n on the soil's normal velocity
+    /// against the wall: the share of the soil's impedance rho c (c = sqrt(E / rho)); 0: none.
     double normalDamping = 0.0;
 };
 
