@@ -13,11 +13,12 @@ system/controlDict endTime/writeInterval, and runs:
   accuracy  runs to t = 1 s (the deposit; writeInterval = endTime, as the validation test) at
             dx = 0.01, 0.005, 0.0025 m (H0/10, H0/20, H0/40; --accuracy-dx adds 0.00125 = H0/80)
             for each variant (--variants): base (the tutorial: the Coulomb contact at the soil's
-            friction angle, artificial viscosity against the walls), noWallViscosity (without that
-            viscosity: artificialViscosity walls: false), damped and dampedNoWallViscosity (the
-            same two with the wall's normal dashpot, normalDamping 1), roughWall and
-            roughWallNoViscosity (the wall without a contact, wallFriction none), heavySoft (the
-            other published parameter set, 2650 kg/m^3 with E = 0.84 MPa). The deposit as
+            friction angle with the wall's normal dashpot, normalDamping 1, and no artificial
+            viscosity against the walls), wallViscosity (with that viscosity: walls: true),
+            noDashpot and noDashpotWallViscosity (the same two without the dashpot), roughWall and
+            roughWallNoViscosity (the wall without a contact, wallFriction none, with and without
+            that viscosity), heavySoft (the other published parameter set, 2650 kg/m^3 with
+            E = 0.84 MPa). The deposit as
             tests/data/granularCollapse_Bui2008.md measures it (tutorials/common/granularDeposit.py):
             the 10 mm and 5 mm toes against 0.368 and 0.396 m, the farthest particle, the surface
             RMS against the experiment, the height at the wall, max |v| at the end; against dx and
@@ -55,16 +56,16 @@ TOE10, TOE5 = 0.368, 0.396      # [m] where the experiment's deposit is 10 mm an
 TOL10, TOL5, TOL_RMS = 0.05, 0.10, 0.005   # acceptance: relative, relative, [m]
 L0, H0 = 0.2, 0.1                # [m] column of the tutorial (checked against its geometry)
 EXPERIMENT = ROOT / "tests" / "data" / "granularCollapse_Bui2008_surface.csv"
-NO_WALL_AV = ("system/sphSchemes", "alpha: 0.1, beta: 0.0}", "alpha: 0.1, beta: 0.0, walls: false}")
-DAMPED = ("constant/boundaryConditions", "{type: Coulomb}", "{type: Coulomb, normalDamping: 1}")
-ROUGH = ("constant/boundaryConditions", ", wallFriction: {type: Coulomb}}", "}")
+WALL_AV = ("system/sphSchemes", "beta: 0.0, walls: false}", "beta: 0.0}")
+NO_DASHPOT = ("constant/boundaryConditions", "{type: Coulomb, normalDamping: 1}", "{type: Coulomb}")
+ROUGH = ("constant/boundaryConditions", ", wallFriction: {type: Coulomb, normalDamping: 1}}", "}")
 VARIANTS = {  # name: (file, old text, new text) edits of the tutorial's dictionaries
     "base": [],
-    "noWallViscosity": [NO_WALL_AV],
-    "damped": [DAMPED],
-    "dampedNoWallViscosity": [DAMPED, NO_WALL_AV],
-    "roughWall": [ROUGH],
-    "roughWallNoViscosity": [ROUGH, NO_WALL_AV],
+    "wallViscosity": [WALL_AV],
+    "noDashpot": [NO_DASHPOT],
+    "noDashpotWallViscosity": [NO_DASHPOT, WALL_AV],
+    "roughWall": [ROUGH, WALL_AV],
+    "roughWallNoViscosity": [ROUGH],
     "heavySoft": [("constant/phaseProperties", "rho0: 2040 ", "rho0: 2650 "),
                   ("constant/phaseProperties", "E: 5.84e6 ", "E: 0.84e6 ")],
 }
@@ -362,7 +363,7 @@ def main():
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--speed-dx", default="0.005,0.0025", help="dx of the speed runs [m]")
     ap.add_argument("--accuracy-dx", default="0.01,0.005,0.0025", help="dx of the accuracy runs [m]")
-    ap.add_argument("--variants", default="base,noWallViscosity,damped,dampedNoWallViscosity,heavySoft", help=f"of {', '.join(VARIANTS)}")
+    ap.add_argument("--variants", default="base,wallViscosity,noDashpot,noDashpotWallViscosity,heavySoft", help=f"of {', '.join(VARIANTS)}")
     ap.add_argument("--reuse", action="store_true", help="take finished runs already in the runs directory")
     ap.add_argument("--keep-earlier", action="store_true",
                     help="keep the accuracy CSV's rows of the variants not run now")

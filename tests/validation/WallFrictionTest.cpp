@@ -19,8 +19,9 @@
 // - Dropped without gravity onto the floor at 0.1 m/s (the contact's normal part), restitution e
 //   = the speed it leaves at over the impact's, at 0.1 s: a layer one particle thick, which
 //   carries no waves, leaves an undamped contact at its impact speed (e = 1 within 1 %, measured
-//   1.000); the wall's dashpot normalDamping zeta takes energy, e = 0.73, 0.54, 0.33 at zeta =
-//   0.25, 0.5, 1 (decreasing, e(1) at most 0.4).
+//   1.000); the wall's dashpot normalDamping zeta takes energy on the rebound, e = 0.86, 0.74,
+//   0.58 at zeta = 0.25, 0.5, 1 (decreasing, e(1) below 0.65), and none on the approach: the
+//   impact goes as deep as the undamped one (within 1 %), so that a slow settling is not held.
 // The default frictionAngle, the soil's own, gives the explicit angle's run bit for bit.
 
 #include "io/Case.h"
@@ -157,9 +158,14 @@ TEST(WallFriction, ALayerOneParticleThickStopsAtMuG) {
     EXPECT_LT(rest, 0.01 * v0);
 }
 
-/// The restitution of soil `law`, `height` thick, that meets the floor at 0.1 m/s without gravity:
-/// its mean velocity off the floor at 0.1 s (out of the walls' reach) over the impact's.
-double restitution(const std::string& name, const std::string& law, double height, double zeta) {
+struct Impact {
+    double restitution; ///< the speed it leaves at over the impact's
+    double penetration; ///< the mean position's deepest fall below its start [m]
+};
+
+/// Soil `law`, `height` thick, that meets the floor at 0.1 m/s without gravity: its mean velocity
+/// off the floor at 0.1 s (out of the walls' reach) over the impact's, and how deep it went.
+Impact impact(const std::string& name, const std::string& law, double height, double zeta) {
     const double v0 = 0.1;
     Case c(blockCase(
         name, 0.0, law,
@@ -168,21 +174,33 @@ double restitution(const std::string& name, const std::string& law, double heigh
     Scene<2> s(c);
     auto& v = s.phase().vector("velocity");
     for (auto& vi : v) vi[1] = -v0;
-    for (double t = 0; t < 0.1;) t += s.advance(0.1 - t);
-    double sum = 0;
-    for (const auto& vi : v) sum += vi[1];
-    return sum / v.size() / v0;
+    auto mean = [](const auto& field) {
+        double sum = 0;
+        for (const auto& f : field) sum += f[1];
+        return sum / field.size();
+    };
+    const double y0 = mean(s.phase().position());
+    double lowest = y0;
+    for (double t = 0; t < 0.1;) {
+        t += s.advance(0.1 - t);
+        lowest = std::min(lowest, mean(s.phase().position()));
+    }
+    return {mean(v) / v0, y0 - lowest};
 }
 
 TEST(WallFriction, NormalDampingMakesTheContactInelastic) {
-    std::vector<double> e;
+    std::vector<Impact> e;
     for (double zeta : {0.0, 0.25, 0.5, 1.0}) {
-        e.push_back(restitution(fmt::format("restitution{}", zeta), kSoil, 0.005, zeta));
-        std::printf("layer: normalDamping %.2f: restitution %.3f\n", zeta, e.back());
+        e.push_back(impact(fmt::format("restitution{}", zeta), kSoil, 0.005, zeta));
+        std::printf("layer: normalDamping %.2f: restitution %.3f, penetration %.4g m\n", zeta,
+                    e.back().restitution, e.back().penetration);
     }
-    EXPECT_NEAR(e[0], 1.0, 0.01);
-    for (std::size_t k = 1; k < e.size(); ++k) EXPECT_LT(e[k], e[k - 1]);
-    EXPECT_LT(e[3], 0.4);
+    EXPECT_NEAR(e[0].restitution, 1.0, 0.01);
+    for (std::size_t k = 1; k < e.size(); ++k) {
+        EXPECT_LT(e[k].restitution, e[k - 1].restitution);
+        EXPECT_NEAR(e[k].penetration, e[0].penetration, 0.01 * e[0].penetration);
+    }
+    EXPECT_LT(e[3].restitution, 0.65);
 }
 
 TEST(WallFriction, DefaultAngleIsTheSoilsOwn) {

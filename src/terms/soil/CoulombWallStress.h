@@ -9,9 +9,12 @@ namespace tfsph::term {
 /// The stress divergence of Eq. 22 against a wall with Coulomb friction, its normal part: the
 /// pair's stress P = sigma_i / rho_i^2 + sigma_w / rho_w^2 (sigma_w the wall's Adami stress)
 /// acts through its normal traction on the wall's plane alone, n.P.n (n the wall particle's
-/// normal, into the soil), with the wall's dashpot zeta rho c v_n (v_n = n . v_iw; at zeta = 1
-/// the form of Lysmer's absorbing traction; on both sides of the pair as the stresses), and
-/// holds no tension: dv_i/dt += m_w min(n.P.n + 2 zeta c v_n / rho_i, 0) (n . grad_i W) n.
+/// normal, into the soil), and holds no tension. The wall's dashpot zeta rho c v_n (v_n = n . v_iw;
+/// at zeta = 1 the form of Lysmer's absorbing traction; on both sides of the pair as the
+/// stresses) acts only while the soil leaves the wall (v_n > 0), as a hysteretic contact: the
+/// rebound gives back less than the impact took, while the approach, and so a slow settling, is
+/// the elastic contact's (a two-sided dashpot held settling particles at g h / (zeta c)):
+/// dv_i/dt += m_w min(n.P.n + 2 zeta c max(v_n, 0) / rho_i, 0) (n . grad_i W) n.
 /// The wall's shear is the contact's friction (coulombFriction), bounded by mu times the push
 /// summed here: a particle alone on the floor, whose own stress carries no shear, is held by its
 /// weight as a block is.
@@ -30,7 +33,7 @@ struct CoulombWallStress {
             ng += nj[d] * p.gw[d];
             vn += nj[d] * p.vij[d];
         }
-        const double dashpot = 2.0 * n.normalDamping * k.c * vn / i.rho;
+        const double dashpot = 2.0 * n.normalDamping * k.c * std::max(vn, 0.0) / i.rho;
         const double normal = std::min(nj.dot(P * nj) + dashpot, 0.0); // a contact pulls nothing
         const double push = n.mass(j) * normal * ng;
         for (int d = 0; d < D; ++d) {
