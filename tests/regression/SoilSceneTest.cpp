@@ -1,13 +1,16 @@
 // Soil scenes at coarse resolution (the granular collapse tutorial at dx = 0.01 m, to t = 0.4 s):
 // - the dilatancy closure acts in the solver: acting through the apparent friction angle
 //   theta + psi alone (potentialFromClosure false), a loose packing (phi0 0.55 < phiEq 0.58)
-//   runs out farther than a dense one (phi0 0.60); sheared particles move towards phiEq, the
-//   loose ones compacting and the dense ones dilating. With the closure's psi also in the plastic
-//   potential (the seed paper's non-associated rule) the dense packing dilates plastically and
-//   spreads: it runs out farther than with psi in the friction angle alone;
+//   spreads farther than a dense one (phi0 0.60): its centre of mass travels farther (measured
+//   0.1243 against 0.1163 m; the farthest particle, a single particle bouncing ahead on the
+//   walls' contact at this spacing, tells nothing of the bulk); sheared particles move towards
+//   phiEq, the loose ones compacting and the dense ones dilating. With the closure's psi also in
+//   the plastic potential (the seed paper's non-associated rule) the dense packing dilates
+//   plastically and spreads: its centre of mass travels farther than with psi in the friction
+//   angle alone (measured 0.1364 m);
 // - the wall slip condition matters: the same collapse on a smooth (free-slip) floor runs out
 //   farther than on a rough (no-slip) one, and on the Coulomb contact farther at delta = 5 deg
-//   than at the soil's own angle (measured 0.3916 against 0.3753 m);
+//   than at the soil's own angle (measured 0.5787 against 0.4558 m);
 // - the soil output: every array of the soil block reads back with VTK (stress tensor with nine
 //   components and the plane-strain zz part, mean stress = -trace/3, plastic strain, phi, psi).
 
@@ -43,6 +46,7 @@ void withDilatancy(const std::string& dir, double phi0, bool inPotential) {
 
 struct Outcome {
     double toe, phiMin, phiMax, psiMin, psiMax;
+    double xMean; ///< the centre of mass
 };
 
 Outcome run(const std::string& dir, double until) {
@@ -50,10 +54,11 @@ Outcome run(const std::string& dir, double until) {
     Scene<2> s(c);
     double t = 0;
     while (t < until) t += s.advance(until - t);
-    Outcome o{0, 1, 0, 1, -1};
+    Outcome o{0, 1, 0, 1, -1, 0};
     const auto& soil = s.phase();
     for (std::size_t i = 0; i < soil.size(); ++i) {
         o.toe = std::max(o.toe, soil.position()[i][0]);
+        o.xMean += soil.position()[i][0] / soil.size();
         if (soil.scalars().count("solidFraction")) {
             o.phiMin = std::min(o.phiMin, soil.scalar("solidFraction")[i]);
             o.phiMax = std::max(o.phiMax, soil.scalar("solidFraction")[i]);
@@ -71,13 +76,14 @@ TEST(SoilScene, LooseSoilRunsOutFartherThanDense) {
     withDilatancy(dense, 0.60, false);
     withDilatancy(denseFlow, 0.60, true);
     const auto l = run(loose, 0.4), d = run(dense, 0.4), f = run(denseFlow, 0.4);
-    std::printf("toe: dense with psi in the potential %.4f m\n", f.toe);
-    EXPECT_GT(f.toe, d.toe + 0.01);
-    std::printf("toe: loose %.4f m, dense %.4f m; phi loose [%.4f, %.4f], dense [%.4f, %.4f]\n",
-                l.toe, d.toe, l.phiMin, l.phiMax, d.phiMin, d.phiMax);
+    std::printf("centre of mass: dense with psi in the potential %.4f m\n", f.xMean);
+    EXPECT_GT(f.xMean, d.xMean + 0.01);
+    std::printf("centre of mass: loose %.4f m, dense %.4f m; phi loose [%.4f, %.4f], dense "
+                "[%.4f, %.4f]\n",
+                l.xMean, d.xMean, l.phiMin, l.phiMax, d.phiMin, d.phiMax);
     // the friction effect is small: sheared dense and loose packings both approach phiEq (and
     // psi 0) within a shear strain of about 1 / (K3 phiEq) = 0.4
-    EXPECT_GT(l.toe, d.toe);
+    EXPECT_GT(l.xMean, d.xMean);
     // compaction of the loose packing and dilation of the dense one, towards phiEq, never past it
     EXPECT_GT(l.phiMax, 0.555);
     EXPECT_LE(l.phiMax, 0.58);
