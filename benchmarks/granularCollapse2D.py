@@ -374,6 +374,8 @@ def main():
     ap.add_argument("--end-time", type=float, default=1.0, help="endTime (= writeInterval) of the accuracy runs [s]")
     ap.add_argument("--skip-speed", action="store_true", help="reuse the speed CSV of --results")
     ap.add_argument("--skip-accuracy", action="store_true", help="reuse the accuracy CSVs of --results")
+    ap.add_argument("--runs", help="directory of the scratch cases and the solver's snapshot (default "
+                    "benchmarks/runs/gc_full): a second invocation beside a running one needs its own")
     ap.add_argument("--results")
     ap.add_argument("--figures")
     args = ap.parse_args()
@@ -385,7 +387,7 @@ def main():
     if any(v not in VARIANTS for v in args.variants):
         sys.exit(f"--variants: allowed {', '.join(VARIANTS)}")
     args.configs = args.threads.split(",")
-    runs_dir = HERE / "runs" / ("gc_quick" if args.quick else "gc_full")
+    runs_dir = Path(args.runs) if args.runs else HERE / "runs" / ("gc_quick" if args.quick else "gc_full")
     results = Path(args.results) if args.results else (runs_dir / "results" if args.quick else HERE / "results")
     figures = Path(args.figures) if args.figures else (runs_dir / "results" if args.quick else ROOT / "docs" / "figures")
     results.mkdir(parents=True, exist_ok=True)
