@@ -60,7 +60,7 @@ boundaryCondition:
 wallFriction:                # the soil on a wall set (boundaryCondition <set>.wallFriction)
   none: {}                   # the wall carries the soil's extrapolated stress (noSlip decides the shear)
   Coulomb:                   # frictionAngle delta [deg], optional: the soil's own friction angle (rough)
-    normalDamping: 0.0       # zeta [-]: the wall's normal dashpot zeta rho c v_n, a share of the soil's impedance rho c
+    normalDamping: 0.0       # zeta [-]: the wall's normal dashpot zeta rho c v_n on the rebound (v_n > 0), a share of the soil's impedance rho c
 shape:
   box: {}                    # min, max [m] required
   tank: {layers: 0, open: []}   # min, max [m] inner box; layers 0 = enough to cover the kernel support
