@@ -267,7 +267,7 @@ def plot_convergence(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.8), gridspec_kw={"width_ratios": [1.4, 1]})
-    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2", "C1", "C4", "C5")):
+    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2", "C1", "C4", "C5", "C6", "C7", "C8", "C9")):
         sel = sorted((r for r in rows if r["variant"] == variant), key=lambda r: r["H0_dx"])
         n = [r["H0_dx"] for r in sel]
         axes[0].plot(n, [r["toe10"] for r in sel], "-o", color=colour, label=f"{variant}: 10 mm toe")
@@ -298,8 +298,8 @@ def plot_accuracy(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2", "C1", "C4", "C5")):
+    fig, ax = plt.subplots(figsize=(9.5, 4.6))
+    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2", "C1", "C4", "C5", "C6", "C7", "C8", "C9")):
         sel = sorted((r for r in rows if r["variant"] == variant), key=lambda r: r["solver_wall_s"])
         ax.plot([r["solver_wall_s"] for r in sel], [100 * abs(r["toe10_error"]) for r in sel], "-o", color=colour,
                 label=f"{variant}: |10 mm toe error|")
@@ -311,10 +311,10 @@ def plot_accuracy(rows, path):
     ax.axhline(100 * TOL10, color="C2", ls="--", lw=1, label="10 mm toe tolerance")
     ax.axhline(100 * TOL5, color="C1", ls="--", lw=1, label="5 mm toe tolerance")
     ax.set_xscale("log")
-    ax.set_xlabel("solver wall time to t = 1 s [s] (one thread of the shared 2-core machine)")
+    ax.set_xlabel("solver wall time to t = 1 s [s] (one or two threads of the shared 2-core machine, as the CSV says)")
     ax.set_ylabel("toe error against the experiment [%]")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=6)
+    ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.set_title("granularCollapse2D: accuracy against cost", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
