@@ -72,6 +72,7 @@ VARIANTS = {  # name: (file, old text, new text) edits of the tutorial's diction
 sys.path.insert(0, str(ROOT / "tutorials" / "common"))
 import granularDeposit  # noqa: E402
 SPEED_TIME = 0.05                # [s]
+COLOURS = ("C0", "C3", "C2", "C1", "C4", "C5", "C6", "C7", "C8", "C9")   # one per variant in the figures
 
 
 def make_case(dst, dx, end_time, write_interval, edits=()):
@@ -267,7 +268,7 @@ def plot_convergence(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.8), gridspec_kw={"width_ratios": [1.4, 1]})
-    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2", "C1", "C4", "C5", "C6", "C7", "C8", "C9")):
+    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), COLOURS):
         sel = sorted((r for r in rows if r["variant"] == variant), key=lambda r: r["H0_dx"])
         n = [r["H0_dx"] for r in sel]
         axes[0].plot(n, [r["toe10"] for r in sel], "-o", color=colour, label=f"{variant}: 10 mm toe")
@@ -299,7 +300,7 @@ def plot_accuracy(rows, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(9.5, 4.6))
-    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), ("C0", "C3", "C2", "C1", "C4", "C5", "C6", "C7", "C8", "C9")):
+    for variant, colour in zip(dict.fromkeys(r["variant"] for r in rows), COLOURS):
         sel = sorted((r for r in rows if r["variant"] == variant), key=lambda r: r["solver_wall_s"])
         ax.plot([r["solver_wall_s"] for r in sel], [100 * abs(r["toe10_error"]) for r in sel], "-o", color=colour,
                 label=f"{variant}: |10 mm toe error|")

@@ -17,8 +17,9 @@ struct WallFrictionCoefficients {
     bool coulomb = false;
     /// The wall friction angle delta [deg]; NaN: the soil's own friction angle (a rough wall).
     double frictionAngle = std::numeric_limits<double>::quiet_NaN();
-    /// zeta of the wall's normal dashpot, a traction zeta rho c v_n on the soil's normal velocity
-    /// against the wall: the share of the soil's impedance rho c (c = sqrt(E / rho)); 0: none.
+    /// zeta of the wall's normal dashpot, a traction zeta rho c v_n taken from the contact while
+    /// the soil leaves the wall (v_n > 0, the rebound): the share of the soil's impedance rho c
+    /// (c = sqrt(E / rho)); 0: none.
     double normalDamping = 0.0;
 };
 
