@@ -1,9 +1,12 @@
 #pragma once
 // Helpers for tests: scratch case directories copied from tutorials, with keys overridden.
 
+#include "core/Error.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -11,6 +14,18 @@
 namespace tfsph::test {
 
 namespace fs = std::filesystem;
+
+/// The message of the RunError or InputError that f throws; "" when it throws none.
+inline std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const RunError& e) {
+        return e.what();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
 
 inline std::string sourceDir() {
     return TFSPH_TEST_SOURCE_DIR;

@@ -44,7 +44,7 @@ timeIntegration:
 soilLaw:
   linearElastic: {}          # E [Pa], nu [-] required
   DruckerPragerAssociated: {cohesion: 0, fit: auto}     # + E, nu, frictionAngle [deg] required
-  DruckerPragerNonAssociated: {cohesion: 0, fit: auto, dilatancyAngle: 0, potentialFromClosure: true}  # cohesion [Pa], dilatancyAngle [deg]
+  DruckerPragerNonAssociated: {cohesion: 0, fit: auto, dilatancyAngle: 0, plasticPotential: criticalState}  # cohesion [Pa], dilatancyAngle [deg]; plasticPotential: criticalState (beta = tan(psi)/6, Eq. 7) | seedPaperEq16 (beta = 3 sin psi)
 dilatancy:
   none: {}
   PailhaPouliquen: {K3: 4.09}  # K3 [-] (Pailha & Pouliquen 2009); phiEq [-] required

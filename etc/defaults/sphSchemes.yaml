@@ -15,6 +15,7 @@ materials:                             # the defaults of a phase's schemes by it
     artificialStress: {type: none}       # MonaghanGray | none, against the tensile instability
     stressDiffusion: {type: none}        # MolteniColagrossi | none: delta-SPH diffusion of the stress
     timeStep: 0                          # [s] fixed time step; 0 = adaptive (a step above the stable one is reduced, with a warning)
+    kernelGradientCorrection: false      # true: grad v times the inverse kernel moment (exact for linear fields: a sheared lattice is no volume change), the density rate from it
 # interactions: the schemes of each interaction by its name in constant/phaseProperties; an
 #         interaction without an entry takes every default of its type below
 interactionTypes:                      # the defaults of an interaction's schemes by its type (not a key of a case)

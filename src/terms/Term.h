@@ -57,8 +57,9 @@ inline constexpr unsigned velocityGradient = 1u << 4;
 inline constexpr unsigned stressRate = 1u << 5;
 inline constexpr unsigned kernelSum = 1u << 6; ///< Shepard sums (walls)
 inline constexpr unsigned liquidFractionRate = 1u << 7;
-inline constexpr unsigned volumeSum = 1u << 8;   ///< the solid and soil volume sums of Eq. 23
-inline constexpr unsigned wallContact = 1u << 9; ///< a Coulomb wall's push on a soil particle
+inline constexpr unsigned volumeSum = 1u << 8;     ///< the solid and soil volume sums of Eq. 23
+inline constexpr unsigned wallContact = 1u << 9;   ///< a Coulomb wall's push on a soil particle
+inline constexpr unsigned kernelMoment = 1u << 10; ///< the kernel's first moment (correction)
 } // namespace sum
 
 /// A term left out by the case: adds nothing, reads nothing, and compiles away.

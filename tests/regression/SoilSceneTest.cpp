@@ -1,13 +1,13 @@
 // Soil scenes at coarse resolution (the granular collapse tutorial at dx = 0.01 m, to t = 0.4 s):
-// - the dilatancy closure acts in the solver: acting through the apparent friction angle
-//   theta + psi alone (potentialFromClosure false), a loose packing (phi0 0.55 < phiEq 0.58)
-//   spreads farther than a dense one (phi0 0.60): its centre of mass travels farther (measured
-//   0.1243 against 0.1163 m; the farthest particle, a single particle bouncing ahead on the
-//   walls' contact at this spacing, tells nothing of the bulk); sheared particles move towards
-//   phiEq, the loose ones compacting and the dense ones dilating. With the closure's psi also in
-//   the plastic potential (the seed paper's non-associated rule) the dense packing dilates
-//   plastically and spreads: its centre of mass travels farther than with psi in the friction
-//   angle alone (measured 0.1364 m);
+// - the dilatancy closure acts in the solver, on the skeleton's own phi_s (rho / rho~_s) through
+//   the apparent friction angle theta + psi and the critical-state potential (beta = tan(psi) /
+//   6): a loose packing (phi0 0.55 < phiEq 0.58) spreads farther than a dense one (phi0 0.60):
+//   its centre of mass travels farther (measured 0.1278 against 0.1210 m); sheared particles
+//   move towards phiEq (62 % of the loose, 43 % of the dense), the loose ones compacting and
+//   never past phiEq (largest 0.5776), the dense ones dilating and never compacting. About 23 %
+//   of either are opened past both at the flowing surface and front (down to phi 0.39), where
+//   tension cracking at the cone's apex lets the SPH skeleton separate: the closure then gives
+//   them psi < 0 and the apparent friction theta + psi of a loose packing;
 // - the wall slip condition matters: the same collapse on a smooth (free-slip) floor runs out
 //   farther than on a rough (no-slip) one, and on the Coulomb contact farther at delta = 5 deg
 //   than at the soil's own angle (measured 0.5787 against 0.4558 m);
@@ -24,6 +24,7 @@
 
 #include "TestSupport.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace tfsph;
@@ -36,17 +37,18 @@ std::string collapse(const std::string& name) {
     return dir;
 }
 
-void withDilatancy(const std::string& dir, double phi0, bool inPotential) {
+void withDilatancy(const std::string& dir, double phi0) {
     test::setKey(dir, "constant/phaseProperties", "phases.soil.phi0", fmt::format("{}", phi0));
     test::setKey(dir, "constant/phaseProperties", "phases.soil.dilatancy",
                  "{type: PailhaPouliquen, phiEq: 0.58}");
-    test::setKey(dir, "constant/phaseProperties", "phases.soil.law.potentialFromClosure",
-                 inPotential ? "true" : "false");
 }
 
 struct Outcome {
-    double toe, phiMin, phiMax, psiMin, psiMax;
+    double toe, psiMin, psiMax;
     double xMean; ///< the centre of mass
+    /// phi_s: the extremes; the shares of the particles that moved towards phiEq (between phi0
+    /// and phiEq) and that opened past both (below min(phi0, phiEq) - 0.01).
+    double phiMin, phiMax, towardsShare, openedShare;
 };
 
 Outcome run(const std::string& dir, double until) {
@@ -54,41 +56,45 @@ Outcome run(const std::string& dir, double until) {
     Scene<2> s(c);
     double t = 0;
     while (t < until) t += s.advance(until - t);
-    Outcome o{0, 1, 0, 1, -1, 0};
+    Outcome o{0, 1, -1, 0, 1, 0, 0, 0};
     const auto& soil = s.phase();
+    const double share = 1.0 / static_cast<double>(soil.size());
     for (std::size_t i = 0; i < soil.size(); ++i) {
         o.toe = std::max(o.toe, soil.position()[i][0]);
-        o.xMean += soil.position()[i][0] / soil.size();
-        if (soil.scalars().count("solidFraction")) {
-            o.phiMin = std::min(o.phiMin, soil.scalar("solidFraction")[i]);
-            o.phiMax = std::max(o.phiMax, soil.scalar("solidFraction")[i]);
-        }
+        o.xMean += soil.position()[i][0] * share;
         o.psiMin = std::min(o.psiMin, soil.scalar("psi")[i]);
         o.psiMax = std::max(o.psiMax, soil.scalar("psi")[i]);
+    }
+    if (!soil.scalars().count("solidFraction")) return o;
+    const double phi0 = c.phaseProperties().sub("phases").sub("soil").get<double>("phi0");
+    const double lo = std::min(phi0, 0.58), hi = std::max(phi0, 0.58);
+    const auto& phi = soil.scalar("solidFraction");
+    for (std::size_t i = 0; i < soil.size(); ++i) {
+        o.phiMin = std::min(o.phiMin, phi[i]);
+        o.phiMax = std::max(o.phiMax, phi[i]);
+        if (phi[i] > lo + 1e-4 && phi[i] < hi - 1e-4) o.towardsShare += share;
+        if (phi[i] < lo - 0.01) o.openedShare += share;
     }
     return o;
 }
 
 TEST(SoilScene, LooseSoilRunsOutFartherThanDense) {
     auto loose = collapse("dilatancyLoose"), dense = collapse("dilatancyDense");
-    auto denseFlow = collapse("dilatancyDenseInPotential");
-    withDilatancy(loose, 0.55, false);
-    withDilatancy(dense, 0.60, false);
-    withDilatancy(denseFlow, 0.60, true);
-    const auto l = run(loose, 0.4), d = run(dense, 0.4), f = run(denseFlow, 0.4);
-    std::printf("centre of mass: dense with psi in the potential %.4f m\n", f.xMean);
-    EXPECT_GT(f.xMean, d.xMean + 0.01);
-    std::printf("centre of mass: loose %.4f m, dense %.4f m; phi loose [%.4f, %.4f], dense "
-                "[%.4f, %.4f]\n",
-                l.xMean, d.xMean, l.phiMin, l.phiMax, d.phiMin, d.phiMax);
-    // the friction effect is small: sheared dense and loose packings both approach phiEq (and
-    // psi 0) within a shear strain of about 1 / (K3 phiEq) = 0.4
+    withDilatancy(loose, 0.55);
+    withDilatancy(dense, 0.60);
+    const auto l = run(loose, 0.4), d = run(dense, 0.4);
+    std::printf("centre of mass: loose %.4f m, dense %.4f m; phi loose [%.4f, %.4f], dense [%.4f, "
+                "%.4f]; moved towards phiEq: loose %.3f, dense %.3f; opened past both: loose "
+                "%.3f, dense %.3f\n",
+                l.xMean, d.xMean, l.phiMin, l.phiMax, d.phiMin, d.phiMax, l.towardsShare,
+                d.towardsShare, l.openedShare, d.openedShare);
     EXPECT_GT(l.xMean, d.xMean);
-    // compaction of the loose packing and dilation of the dense one, towards phiEq, never past it
-    EXPECT_GT(l.phiMax, 0.555);
-    EXPECT_LE(l.phiMax, 0.58);
-    EXPECT_LT(d.phiMin, 0.595);
-    EXPECT_GE(d.phiMin, 0.58);
+    // The sheared loose packing compacts towards phiEq and never past it (beyond the elastic
+    // compression under the pile); the dense one dilates towards it and does not compact.
+    EXPECT_GT(l.towardsShare, 0.3);
+    EXPECT_LE(l.phiMax, 0.5805);
+    EXPECT_GT(d.towardsShare, 0.2);
+    EXPECT_LE(d.phiMax, 0.601);
     EXPECT_LT(l.psiMin, 0.0);
     EXPECT_GT(d.psiMax, 0.0);
 }
@@ -122,6 +128,7 @@ TEST(SoilScene, OutputArraysReadBack) {
     s.write(pvd, 0.1, 0);
     VtpData d = readVtp(dir + "/VTK/soil/soil_000000.vtp");
     const auto& soil = s.phase();
+    const double rho0 = c.phaseProperties().sub("phases").sub("soil").get<double>("rho0");
     ASSERT_EQ(d.points.size(), soil.size());
     for (const char* a : {"stress", "meanStress", "density", "mass", "plasticStrain", "psi",
                           "solidFraction", "velocity", "id"})
@@ -136,7 +143,9 @@ TEST(SoilScene, OutputArraysReadBack) {
         for (int r = 0; r < 3; ++r)
             for (int col = 0; col < 3; ++col) EXPECT_EQ(sigma[9 * i + 3 * r + col], t(r, col));
         EXPECT_DOUBLE_EQ(p[i], -t.trace() / 3.0);
-        EXPECT_EQ(d.arrays.at("solidFraction").second[i], 0.6);
+        // the skeleton's own phi_s = rho / rho~_s, rho~_s = rho0 / phi0
+        EXPECT_DOUBLE_EQ(d.arrays.at("solidFraction").second[i],
+                         d.arrays.at("density").second[i] / (rho0 / 0.6));
     }
     EXPECT_LT(*std::min_element(sigma.begin(), sigma.end()), -100.0) << "no stress built up";
     VtpData w = readVtp(dir + "/VTK/tank/tank_000000.vtp");

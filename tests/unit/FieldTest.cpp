@@ -6,18 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "TestSupport.h"
+
 using namespace tfsph;
 
 namespace {
-
-std::string runErrorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const RunError& e) {
-        return e.what();
-    }
-    return "";
-}
 
 ParticleSet<2> soilLike() {
     ParticleSet<2> s("soil");
@@ -46,12 +39,12 @@ TEST(Field, DeclarationAddsComponentsAndRates) {
 TEST(Field, ANameMeansOneThing) {
     auto s = soilLike();
     s.declare({"meanStress", FieldKind::scalar, "Pa", false, true, true}); // the same again
-    const auto m = runErrorOf([&] { s.declare({"meanStress", FieldKind::scalar, "-"}); });
+    const auto m = test::errorOf([&] { s.declare({"meanStress", FieldKind::scalar, "-"}); });
     EXPECT_NE(m.find("field 'meanStress' of set 'soil' is declared as a scalar [Pa] and as a "
                      "scalar [-]"),
               std::string::npos)
         << m;
-    EXPECT_NE(runErrorOf([&] {
+    EXPECT_NE(test::errorOf([&] {
                   s.declare({"drift", FieldKind::vector, "m/s", true});
               }).find("a vector field cannot be integrated"),
               std::string::npos);

@@ -6,8 +6,11 @@
 #include "core/Registry.h"
 #include "models/dilatancy/Dilatancy.h"
 #include "models/soil/DruckerPrager.h"
+#include "solvers/Material.h"
 
 #include <gtest/gtest.h>
+
+#include "TestSupport.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -223,26 +226,209 @@ TEST(SoilLaw, JaumannRotationUnderPureSpinPreservesInvariants) {
     }
 }
 
-TEST(PailhaPouliquenDilatancy, Eqs7And8) {
+TEST(PailhaPouliquenDilatancy, Eq8) {
     auto d = Registry<Dilatancy>::instance().create(
         Dictionary::fromString("type: PailhaPouliquen\nphiEq: 0.58", "test"));
-    EXPECT_TRUE(d->evolves());
+    EXPECT_TRUE(d->active());
     EXPECT_NEAR(std::tan(d->angle(0.60)), 4.09 * 0.02, 1e-12); // K3 = 4.09 by default
     EXPECT_GT(d->angle(0.60), 0.0);                            // dense: dilates
     EXPECT_LT(d->angle(0.55), 0.0);                            // loose: compacts
-    EXPECT_LT(d->volumeFractionRate(0.60, 1.0), 0.0);
-    EXPECT_GT(d->volumeFractionRate(0.55, 1.0), 0.0);
-    EXPECT_EQ(d->volumeFractionRate(0.60, 0.0), 0.0);
-    // Sheared at |gamma dot| = 10 1/s, phi follows the logistic solution of Eq. 7 with Eq. 8:
-    // u = phi - phiEq, u(t) = phiEq u0 e / (phiEq + u0 (1 - e)), e = exp(-K3 phiEq |gamma dot| t).
-    double phi = 0.60;
-    const double dt = 1e-7, t = 0.02, u0 = 0.02;
-    for (int n = 0; n < 200000; ++n) phi += dt * d->volumeFractionRate(phi, 10.0);
-    const double e = std::exp(-4.09 * 0.58 * 10.0 * t);
-    const double expected = 0.58 + 0.58 * u0 * e / (0.58 + u0 * (1 - e));
-    EXPECT_GT(phi - 0.58, 0.005) << "not yet relaxed at this time";
-    EXPECT_NEAR(phi, expected, 1e-7);
+    EXPECT_EQ(d->angle(0.58), 0.0);
     auto none = Registry<Dilatancy>::instance().create(Dictionary::fromString("type: none", "t"));
-    EXPECT_FALSE(none->evolves());
+    EXPECT_FALSE(none->active());
     EXPECT_EQ(none->angle(0.7), 0.0);
+}
+
+namespace {
+
+constexpr double kK3 = 4.09, kPhiEq = 0.58;
+
+/// A sample sheared at a material point as the soil solver updates it: phi_s follows the
+/// skeleton's volume (grains incompressible: d phi_s / dt = -phi_s tr(eps dot)), psi is Eq. 8's
+/// of that phi_s. Simple shear v_x = gamma dot y (x and z held); the normal strain rate
+/// eps_yy is found each step (secant) so that the total normal stress stays at -sigmaN. Drained,
+/// the skeleton carries it all; sealed (undrained), the pore water of bulk modulus Kw takes the
+/// pore volume change, dp = -(Kw / phi_l) tr(eps dot) dt, and the effective stress is total + p.
+struct ShearSample {
+    Point point;
+    double phi = 0.0, porePressure = 0.0;
+    double shear = 0.0; ///< int |gamma dot| dt, |gamma dot| = sqrt(J2) of the strain rate (Eq. 7)
+};
+
+struct ShearTest {
+    const SoilLaw& law;
+    const Dilatancy& closure;
+    double sigmaN = 1e4, rate = 1.0, dt = 1e-5;
+    double waterModulus = 0.0; ///< Kw [Pa]; 0: drained
+
+    DeformationRate deformation(double eyy) const {
+        DeformationRate d;
+        d.strain(0, 1) = d.strain(1, 0) = 0.5 * rate;
+        d.strain(1, 1) = eyy;
+        d.spin(0, 1) = 0.5 * rate; // spin_xy = (dvx/dy - dvy/dx) / 2
+        d.spin(1, 0) = -0.5 * rate;
+        return d;
+    }
+
+    void advance(ShearSample& s, double eyy) const {
+        const double psi = closure.angle(s.phi);
+        const DeformationRate d = deformation(eyy);
+        step(law, s.point, d, dt, psi);
+        if (waterModulus > 0) s.porePressure -= waterModulus / (1.0 - s.phi) * eyy * dt;
+        s.phi -= s.phi * eyy * dt;
+        s.shear += sqrtJ2(d.strain) * dt;
+    }
+
+    double normalStressError(const ShearSample& s, double eyy) const {
+        ShearSample trial = s;
+        advance(trial, eyy);
+        return trial.point.sigma(1, 1) - trial.porePressure + sigmaN;
+    }
+
+    /// Shears `s` until int |gamma dot| dt reaches `shear`; calls `watch(s)` after every step.
+    template <class Watch> void run(ShearSample& s, double shear, Watch&& watch) const {
+        double guess = 0.0;
+        while (s.shear < shear) {
+            double a = guess, b = guess + 1e-3 * rate;
+            double ra = normalStressError(s, a), rb = normalStressError(s, b);
+            for (int it = 0; it < 40 && std::abs(rb) > 1e-10 * sigmaN && rb != ra; ++it) {
+                const double c = b - rb * (b - a) / (rb - ra);
+                a = b, ra = rb, b = c, rb = normalStressError(s, b);
+            }
+            guess = b;
+            advance(s, b);
+            watch(s);
+        }
+    }
+};
+
+ShearSample sample(double phi0, double sigmaN) {
+    ShearSample s;
+    s.point.sigma = -sigmaN * Tensor3::Identity();
+    s.phi = phi0;
+    return s;
+}
+
+/// Eq. 7 with Eq. 8 against the accumulated shear G: u = phi - phiEq,
+/// u(G) = phiEq u0 e / (phiEq + u0 (1 - e)), e = exp(-K3 phiEq G).
+double eq7(double phi0, double shear) {
+    const double u0 = phi0 - kPhiEq, e = std::exp(-kK3 * kPhiEq * shear);
+    return kPhiEq + kPhiEq * u0 * e / (kPhiEq + u0 * (1.0 - e));
+}
+
+std::unique_ptr<Dilatancy> closure() {
+    return Registry<Dilatancy>::instance().create(Dictionary::fromString(
+        fmt::format("type: PailhaPouliquen\nK3: {}\nphiEq: {}", kK3, kPhiEq), "test"));
+}
+
+std::string criticalStateLaw(const std::string& potential) {
+    return drucker("DruckerPragerNonAssociated", 20, 0) +
+           fmt::format("plasticPotential: {}\n", potential);
+}
+
+} // namespace
+
+TEST(CriticalState, DrainedSimpleShearReachesPhiEqAtTheRateOfEq7) {
+    // Loose (0.55) and dense (0.60) samples at sigma_n = 10 kPa: phi_s follows Eq. 7 within 5 %
+    // of its initial distance from phi_eq, is within 0.002 of phi_eq once int |gamma dot| dt =
+    // 5 / K3, and stays there; psi -> 0 and tau / sigma_n -> 3 alpha(theta), the critical-state
+    // ratio of the plane-strain fit (Eqs. 12-13 with c = 0: tan(theta) / sqrt(1 + 4 tan^2 theta
+    // / 3) = 0.3356 at theta = 20 deg, against tan(theta) = 0.364 of Mohr-Coulomb).
+    auto l = law(criticalStateLaw("criticalState"));
+    auto d = closure();
+    const ShearTest test{*l, *d};
+    const double t = std::tan(20 * kDeg), ratio = 3 * t / std::sqrt(9 + 12 * t * t);
+    for (double phi0 : {0.55, 0.60}) {
+        ShearSample s = sample(phi0, test.sigmaN);
+        double worst = 0.0;
+        test.run(s, 5.0 / kK3, [&](const ShearSample& now) {
+            worst = std::max(worst, std::abs(now.phi - eq7(phi0, now.shear)));
+        });
+        EXPECT_LT(worst, 0.05 * std::abs(phi0 - kPhiEq)) << "phi0 " << phi0;
+        const double atFive = std::abs(s.phi - kPhiEq);
+        EXPECT_LT(atFive, 0.002) << "phi0 " << phi0;
+        double farthest = 0.0;
+        test.run(s, 10.0 / kK3, [&](const ShearSample& now) {
+            farthest = std::max(farthest, std::abs(now.phi - kPhiEq));
+        });
+        EXPECT_LT(farthest, 0.002) << "it must stop at phi_eq, phi0 " << phi0;
+        EXPECT_LT(std::abs(d->angle(s.phi)), 0.05 * kDeg) << "phi0 " << phi0;
+        EXPECT_NEAR(s.point.sigma(0, 1) / test.sigmaN, ratio, 0.005 * ratio) << "phi0 " << phi0;
+        EXPECT_NEAR(s.point.sigma(1, 1), -test.sigmaN, 1e-6 * test.sigmaN);
+        std::printf("drained, phi0 %.2f: |phi - phiEq| %.2e at 5/K3 (Eq. 7 within %.2f %%), "
+                    "tau/sigma_n %.4f (3 alpha %.4f)\n",
+                    phi0, atFive, 100 * worst / std::abs(phi0 - kPhiEq),
+                    s.point.sigma(0, 1) / test.sigmaN, ratio);
+    }
+}
+
+TEST(CriticalState, SeedPaperEq16DilatesEighteenTimesFasterThanEq7) {
+    // The printed potential (beta = 3 sin psi) against Eq. 7: at the first plastic steps of the
+    // drained shear the dilation rate tr(eps dot) / |gamma dot| is 18 cos(psi) tan(psi) instead
+    // of tan(psi): the two equations of the paper are not consistent.
+    auto d = closure();
+    for (const char* potential : {"criticalState", "seedPaperEq16"}) {
+        auto l = law(criticalStateLaw(potential));
+        const ShearTest test{*l, *d};
+        ShearSample s = sample(0.60, test.sigmaN);
+        test.run(s, 0.005, [](const ShearSample&) {});
+        const double before = s.phi, gamma = s.shear;
+        test.run(s, 0.01, [](const ShearSample&) {});
+        const double dilation = -std::log(s.phi / before) / (s.shear - gamma);
+        const double psi = d->angle(0.5 * (s.phi + before));
+        const double expected = std::string(potential) == "seedPaperEq16"
+                                    ? 18 * std::cos(psi) * std::tan(psi)
+                                    : std::tan(psi);
+        EXPECT_NEAR(dilation, expected, 0.03 * expected) << potential;
+    }
+}
+
+TEST(CriticalState, UndrainedShearPorePressureRisesLooseFallsDense) {
+    // The same samples sealed, pore water at c0 = 20 m/s (Kw = 4e5 Pa): the loose skeleton
+    // tries to compact and squeezes the water (p rises, the effective stress falls), the dense
+    // one tries to dilate and sucks (p falls, the effective stress grows).
+    auto l = law(criticalStateLaw("criticalState"));
+    auto d = closure();
+    ShearTest test{*l, *d};
+    test.waterModulus = 1000.0 * 20.0 * 20.0;
+    for (double phi0 : {0.55, 0.60}) {
+        ShearSample s = sample(phi0, test.sigmaN);
+        test.run(s, 1.0 / kK3, [](const ShearSample&) {});
+        const double sign = phi0 < kPhiEq ? 1.0 : -1.0;
+        EXPECT_GT(sign * s.porePressure, 0.05 * test.sigmaN) << "phi0 " << phi0;
+        EXPECT_GT(sign * (s.phi - phi0), 0.0) << "it compacts (loose) or dilates (dense)";
+        EXPECT_LT(std::abs(s.phi - phi0), 0.5 * std::abs(phi0 - kPhiEq)) << "phi0 " << phi0;
+        std::printf("undrained, phi0 %.2f: excess pore pressure %.4g Pa, phi %.4f\n", phi0,
+                    s.porePressure, s.phi);
+    }
+}
+
+TEST(CriticalState, ClosureNeedsAStableDilatingLaw) {
+    // Bad input: a closure on a law that cannot dilate by it, or a packing so far from phi_eq
+    // that psi passes 45 deg, is refused at the case's key.
+    auto make = [](const std::string& law, double phi0, double K3) {
+        const std::string yaml =
+            fmt::format("material: elastoPlastic\nrho0: 1500\nphi0: {}\nlaw: {}\n"
+                        "dilatancy: {{type: PailhaPouliquen, K3: {}, phiEq: 0.58}}",
+                        phi0, law, K3);
+        return Registry<Material<2>>::instance().create(Dictionary::fromString(yaml, "caseFile"),
+                                                        "material");
+    };
+    const std::string dp = "{type: DruckerPragerNonAssociated, E: 1.0e6, nu: 0.3, "
+                           "frictionAngle: 20}";
+    EXPECT_NO_THROW(make(dp, 0.55, 4.09));
+    auto message = [&](const std::string& law, double phi0, double K3) {
+        return test::errorOf([&] { make(law, phi0, K3); });
+    };
+    const std::string steep = message(dp, 0.40, 10.0);
+    EXPECT_NE(steep.find("caseFile"), std::string::npos) << steep;
+    EXPECT_NE(steep.find("K3"), std::string::npos) << steep;
+    EXPECT_NE(steep.find("45 deg"), std::string::npos) << steep;
+    const std::string associated = message(
+        "{type: DruckerPragerAssociated, E: 1.0e6, nu: 0.3, frictionAngle: 20}", 0.55, 4.09);
+    EXPECT_NE(associated.find("DruckerPragerNonAssociated"), std::string::npos) << associated;
+    EXPECT_NE(associated.find("type"), std::string::npos) << associated;
+    const std::string soft = message(
+        "{type: DruckerPragerNonAssociated, E: 1.0e6, nu: 0.49, frictionAngle: 40}", 0.40, 1.0);
+    EXPECT_NE(soft.find("modulus"), std::string::npos) << soft;
 }

@@ -47,6 +47,7 @@
 
 #include <cmath>
 #include <random>
+#include <unordered_map>
 
 using namespace tfsph;
 
@@ -397,6 +398,45 @@ TEST(Mixture, SubmergedCollapseDenseAgainstLoose) {
     EXPECT_LT(dense.maxSpeed, loose.maxSpeed);
     EXPECT_LT(dense.basalExcessPressure, 0.0);
     EXPECT_GT(loose.basalExcessPressure, 0.0);
+}
+
+/// The largest |p_after - p_before| of one step at the water particles in the soil column's
+/// footprint (x < 0.05 m, y < 0.05 m), matched by id.
+double largestPressureStep(Scene<2>& s) {
+    const auto& water = s.phase(0);
+    std::unordered_map<Index, double> before;
+    for (std::size_t a = 0; a < water.size(); ++a)
+        before[water.id()[a]] = water.scalar("pressure")[a];
+    s.advance(1.0);
+    double largest = 0.0;
+    for (std::size_t a = 0; a < water.size(); ++a) {
+        const Vec<2>& x = water.position()[a];
+        const auto it = before.find(water.id()[a]);
+        if (x[0] > 0.05 || x[1] > 0.05 || it == before.end()) continue;
+        largest = std::max(largest, std::abs(water.scalar("pressure")[a] - it->second));
+    }
+    return largest;
+}
+
+TEST(Mixture, ReinitialisationDoesNotKickThePorePressure) {
+    // The loose submerged collapse (above) while it flows, steps 400-800: the water's phi_l is
+    // reinitialised by Eq. 23 every 40 steps at its intrinsic density. Reference: the effective
+    // stress at the column's base, phi0 (rho~_s - rho_w) g H = 0.55 x 1700 x 9.81 x 0.05 = 459 Pa.
+    // Metric: the largest pore-pressure change in the column of a reinitialising step beyond the
+    // largest of the ordinary steps around it; tolerance 1 % of it (4.6 Pa).
+    Case c(submergedCollapse("reinitialisation", 0.55));
+    Scene<2> s(c);
+    for (int k = 0; k < 400; ++k) s.advance(1.0);
+    const double base = 0.55 * (kRhoS - kRhoW) * kG * 0.05;
+    double reinitialising = 0.0, ordinary = 0.0;
+    for (long step = 400; step < 800; ++step) {
+        double& largest = step % 40 == 0 ? reinitialising : ordinary;
+        largest = std::max(largest, largestPressureStep(s));
+    }
+    std::printf("pore pressure per step in the column: reinitialising %.3g Pa, ordinary %.3g Pa "
+                "(1 %% of the base's effective stress: %.3g Pa)\n",
+                reinitialising, ordinary, 0.01 * base);
+    EXPECT_LT(reinitialising, ordinary + 0.01 * base);
 }
 
 double maxSpeedAfter(Scene<2>& s, int steps) {

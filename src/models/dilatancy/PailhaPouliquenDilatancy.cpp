@@ -14,10 +14,6 @@ double PailhaPouliquenDilatancy::angle(double phi) const {
     return std::atan(K3_ * (phi - phiEq_)); // Eq. 8
 }
 
-double PailhaPouliquenDilatancy::volumeFractionRate(double phi, double shearRate) const {
-    return -phi * K3_ * (phi - phiEq_) * shearRate; // Eq. 7
-}
-
 TFSPH_REGISTER(Dilatancy, PailhaPouliquenDilatancy, "PailhaPouliquen",
                "critical-state dilatancy, Pailha & Pouliquen (2009), Eqs. 7-8")
 

@@ -66,9 +66,9 @@ StressRate DruckerPrager::rate(const Tensor3& sigma, const DeformationRate& d, d
     const double alpha = coefficients(psi).alpha;
     const double G = shearModulus(), K = bulkModulus(), beta = potentialSlope(psi);
     const Tensor3 s = deviator(sigma);
-    // df/dsigma : D : dg/dsigma; with a strongly compacting potential (beta < 0) it may vanish,
-    // and then the scaling return alone keeps the stress admissible.
-    const double hardness = G + 9.0 * K * alpha * beta;
+    // With a strongly compacting potential (beta < 0) the modulus may vanish, and then the
+    // scaling return alone keeps the stress admissible.
+    const double hardness = plasticModulus(psi);
     if (hardness <= 0.0) return out;
     const double lambda =
         (3.0 * alpha * K * d.strain.trace() + (G / j) * s.cwiseProduct(d.strain).sum()) /
@@ -81,6 +81,10 @@ StressRate DruckerPrager::rate(const Tensor3& sigma, const DeformationRate& d, d
     out.plasticStrain = plastic / std::sqrt(3.0);
     out.plasticDilation = 3.0 * plastic * beta; // the trace of lambda dg/dsigma
     return out;
+}
+
+double DruckerPrager::plasticModulus(double psi) const {
+    return shearModulus() + 9.0 * bulkModulus() * coefficients(psi).alpha * potentialSlope(psi);
 }
 
 double DruckerPrager::returnToYieldSurface(Tensor3& sigma, double psi) const {

@@ -2,7 +2,7 @@
 // Elastic-perfectly plastic Drucker-Prager soil (seed paper Eqs. 10-17, 27-28; Bui et al.
 // 2008): F = sqrt(J2) + alpha I1 - k. The flow rules differ only in the plastic potential
 // g = sqrt(J2) + beta I1, so the associated (beta = alpha) and non-associated
-// (beta = 3 sin psi) laws derive from this class and give beta.
+// (beta = tan(psi) / 6, or the seed paper's 3 sin psi) laws derive from this class and give beta.
 
 #include "models/soil/SoilLaw.h"
 
@@ -31,6 +31,7 @@ public:
     double returnToYieldSurface(Tensor3& sigma, double psi) const override;
     double yieldFunction(const Tensor3& sigma, double psi) const override;
     bool yields() const override { return true; }
+    double plasticModulus(double psi) const override;
     double frictionAngle() const override;
     std::string describe() const override;
 

@@ -10,18 +10,24 @@ DruckerPragerNonAssociated::DruckerPragerNonAssociated(const Dictionary& dict)
     : DruckerPrager(dict),
       dilatancy_(dict.get<double>("dilatancyAngle", allowed::range(-45.0, 45.0, false, false)) *
                  M_PI / 180.0),
-      fromClosure_(dict.get<bool>("potentialFromClosure")) {}
+      seedPaperEq16_(dict.get<std::string>("plasticPotential",
+                                           allowed::oneOf({"criticalState", "seedPaperEq16"})) ==
+                     "seedPaperEq16") {}
 
 double DruckerPragerNonAssociated::potentialSlope(double psi) const {
-    return 3.0 * std::sin(dilatancy_ + (fromClosure_ ? psi : 0.0));
+    const double angle = dilatancy_ + psi;
+    return seedPaperEq16_ ? 3.0 * std::sin(angle)  // Eq. 16
+                          : std::tan(angle) / 6.0; // Eq. 7's dilation rate
 }
 
 std::string DruckerPragerNonAssociated::flowRule() const {
-    return fmt::format("non-associated (dilatancy angle {:.4g} deg{})", dilatancy_ * 180.0 / M_PI,
-                       fromClosure_ ? " + the closure's psi" : "");
+    return fmt::format("non-associated, {} potential (dilatancy angle {:.4g} deg + the closure's "
+                       "psi)",
+                       seedPaperEq16_ ? "seedPaperEq16" : "criticalState",
+                       dilatancy_ * 180.0 / M_PI);
 }
 
 TFSPH_REGISTER(SoilLaw, DruckerPragerNonAssociated, "DruckerPragerNonAssociated",
-               "elastic-perfectly plastic Drucker-Prager, non-associated flow (Eqs. 16-17)")
+               "elastic-perfectly plastic Drucker-Prager, non-associated flow (Eqs. 7, 16-17)")
 
 } // namespace tfsph

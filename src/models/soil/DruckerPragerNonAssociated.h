@@ -1,8 +1,14 @@
 #pragma once
-// Drucker-Prager with the non-associated flow rule (seed paper Eqs. 16-17): the plastic
-// potential g = sqrt(J2) + 3 sin(psi) I1 dilates only through the dilatancy angle: the law's own
-// dilatancyAngle plus, where potentialFromClosure is set (the seed paper's choice), the closure's
-// psi of Eq. 8; with both zero, plastic flow is isochoric.
+// Drucker-Prager with a non-associated flow rule: the plastic potential g = sqrt(J2) + beta I1
+// dilates only through the dilatancy angle psi, the law's own dilatancyAngle plus the closure's
+// (Eq. 8); with both zero, plastic flow is isochoric. The slope beta is
+// - criticalState (the default): beta = tan(psi) / 6, so that the plastic dilation rate is
+//   Eq. 7's, tr(eps dot^p) = tan(psi) |gamma dot^p| with |gamma dot| = sqrt(J2) of the strain
+//   rate: lambda dg/dsigma has the trace 3 beta lambda and a deviator whose sqrt(J2) is
+//   lambda / 2 (docs/validation.md derives it). A dense skeleton dilates and a loose one
+//   compacts towards phi_eq at the closure's own rate, and stops there (psi = 0).
+// - seedPaperEq16: beta = 3 sin(psi), the seed paper's Eqs. 16-17 as printed, for comparison:
+//   it dilates at 18 cos(psi) times Eq. 7's rate.
 
 #include "models/soil/DruckerPrager.h"
 
@@ -10,8 +16,9 @@ namespace tfsph {
 
 class DruckerPragerNonAssociated final : public DruckerPrager {
 public:
-    /// Reads dilatancyAngle [deg] and potentialFromClosure besides the Drucker-Prager keys.
+    /// Reads dilatancyAngle [deg] and plasticPotential besides the Drucker-Prager keys.
     explicit DruckerPragerNonAssociated(const Dictionary& dict);
+    bool takesDilatancy() const override { return true; }
 
 protected:
     double potentialSlope(double psi) const override;
@@ -19,7 +26,7 @@ protected:
 
 private:
     double dilatancy_;
-    bool fromClosure_;
+    bool seedPaperEq16_;
 };
 
 } // namespace tfsph

@@ -52,6 +52,12 @@ public:
     virtual double yieldFunction(const Tensor3& sigma, double psi) const;
     /// Whether the law has a yield surface (and so a plastic return).
     virtual bool yields() const { return false; }
+    /// Whether the law's plastic flow dilates by the closure's angle psi (a dilatancy closure
+    /// needs such a law: otherwise phi_s would not move towards phi_eq).
+    virtual bool takesDilatancy() const { return false; }
+    /// The plastic modulus df/dsigma : D : dg/dsigma [Pa] at the closure angle psi: plastic flow
+    /// is stable only where it is positive; +inf for a law without plastic flow.
+    virtual double plasticModulus(double) const { return std::numeric_limits<double>::infinity(); }
     /// The Mohr-Coulomb friction angle [deg] (a rough wall's friction); NaN for a law without.
     virtual double frictionAngle() const { return std::numeric_limits<double>::quiet_NaN(); }
     /// One line for the scene report.

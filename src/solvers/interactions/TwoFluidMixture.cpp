@@ -20,8 +20,8 @@ namespace tfsph {
 namespace {
 constexpr const char* kLiquidFraction = "liquidFraction"; // phi_l
 constexpr const char* kSolidFraction =
-    "solidFraction";                                  // the soil's closure phi_s; the walls' phi_s
-constexpr const char* kPorePressure = "porePressure"; // p', Eq. 20
+    "solidFraction"; // the soil's phi_s = rho / rho~_s; the walls' phi_s
+constexpr const char* kPorePressure = "porePressure";         // p', Eq. 20
 constexpr const char* kPressureGradient = "pressureGradient"; // the water's, from its material
 
 bool declares(const std::vector<FieldSpec>& fields, const std::string& name) {
@@ -310,10 +310,17 @@ template <int D> void TwoFluidMixture<D>::start(CoupledState<D>& s) {
         c > 0 ? dragNumber_ * rhoMin / (2.0 * c) : std::numeric_limits<double>::infinity();
 }
 
+/// Eq. 23 replaces the phi_l that Eq. 24 evolved. The water keeps its mass and its intrinsic
+/// density rho / phi_l, so its partial density follows phi_l: the EOS pressure does not jump at
+/// a reinitialisation (the volume m / rho each particle stands for takes the correction).
 template <int D> void TwoFluidMixture<D>::beforeStep(CoupledState<D>& s, long step) {
     if (reinitialiseEvery_ == 0 || step == 0 || step % reinitialiseEvery_ != 0) return;
     updateSoilFraction(s);
+    const auto& phi = s.fluid.scalar(kLiquidFraction);
+    evolvedFraction_.assign(phi.begin(), phi.end());
     updateLiquidFraction(s);
+    auto& rho = s.fluid.scalar("density");
+    for (std::size_t a = 0; a < rho.size(); ++a) rho[a] *= phi[a] / evolvedFraction_[a];
 }
 
 template <int D> void TwoFluidMixture<D>::stateChanged(CoupledState<D>& s) {

@@ -4,7 +4,8 @@
 // pressure the EOS of the intrinsic density rho~_l = rho / phi_l, and phi_l at a water particle
 // is 1 minus the solid volume there (Eq. 23; by default over the soil's own kernel sum inside
 // the mixture, which removes the kernel's lattice error: VolumeFractionNormalisation.h), evolved
-// by Eq. 24, its time derivative, and reinitialised by Eq. 23 every N steps.
+// by Eq. 24, its time derivative, and reinitialised by Eq. 23 every N steps at the water's
+// intrinsic density (its partial density follows phi_l, so that its pressure does not jump).
 // The water's share of the pressure gradient, -phi_l grad p (Eq. 18), is its
 // material's pressure term; the soil's, -phi_s grad p, is the buoyancy of Eqs. 19-22,
 // -phi_i V_i V_a (p_a - p'_i) grad_i W_ia per water neighbour, with p'_i the pore pressure
@@ -22,8 +23,9 @@
 // water's volume in the wall particle's kernel); the walls are fixed and take up the reaction.
 // The pair loops are fused from the terms of src/terms/mixture, assembled from the case's
 // pore-pressure form. The soil's phi_s here is rho_i / rho~_s (rho~_s = rho0 / phi0): its grains
-// keep their volume, so compressing the skeleton squeezes the pore water; the dilatancy closure's
-// `solidFraction` drives the angle psi only.
+// keep their volume, so compressing the skeleton squeezes the pore water. It is the soil's own
+// `solidFraction` field (ElastoPlastic sets it from the density by the same division), the one
+// the dilatancy closure's angle psi is evaluated from.
 
 #include "models/drag/DragLaw.h"
 #include "solvers/Interaction.h"
@@ -99,6 +101,7 @@ private:
     std::vector<double> exchangeNormaliser_; ///< exchange form: 1 / N_a at the water (Eq. 23)
     std::vector<std::vector<double>> wallDrag_;
     mutable std::vector<double> intrinsicDensity_;
+    std::vector<double> evolvedFraction_; ///< phi_l by Eq. 24 before a reinitialisation
     mutable std::vector<double> soilFraction_; ///< phi_s = rho / rho~_s at the soil particles
     /// At the image particles (mirrors): the soil's phi_s, the water's C_d and 1 / N_a.
     mutable std::vector<std::vector<double>> imageSoilFraction_;

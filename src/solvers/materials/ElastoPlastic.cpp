@@ -7,6 +7,7 @@
 #include "solvers/SceneSetup.h"
 #include "terms/soil/ArtificialStress.h"
 #include "terms/soil/CoulombWallStress.h"
+#include "terms/soil/KernelMoment.h"
 #include "terms/soil/SoilArtificialViscosity.h"
 #include "terms/soil/SoilContinuity.h"
 #include "terms/soil/StressDiffusion.h"
@@ -14,6 +15,7 @@
 #include "terms/soil/VelocityGradient.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -57,11 +59,38 @@ template <int D> ElastoPlastic<D>::ElastoPlastic(const Dictionary& soil) {
     Dictionary dilatancyDict = soil.sub("dilatancy");
     dilatancy_ = Registry<Dilatancy>::instance().create(dilatancyDict);
     dilatancyName_ = dilatancyDict.get<std::string>("type");
-    // phi0 is required where the closure evolves it, and optional (output only) otherwise.
-    hasVolumeFraction_ = dilatancy_->evolves() || soil.has("phi0");
+    // phi0 is required where the closure sets psi from phi_s, and optional (output only)
+    // otherwise.
+    hasVolumeFraction_ = dilatancy_->active() || soil.has("phi0");
     if (hasVolumeFraction_) phi0_ = soil.get<double>("phi0", allowed::range(0.0, 1.0, true, true));
+    if (dilatancy_->active()) checkDilatancy(lawDict, dilatancyDict);
     dampingCoefficient_ = soil.get<double>("dampingCoefficient", allowed::nonNegative());
     dampingEndTime_ = soil.get<double>("dampingEndTime", allowed::nonNegative());
+}
+
+/// A closure needs a law whose plastic flow takes its angle, and the angle of the initial packing
+/// must leave plastic flow stable: psi within 45 deg (Eq. 8 is a fit near phi_eq) and a positive
+/// plastic modulus (a compacting potential too steep has none).
+template <int D>
+void ElastoPlastic<D>::checkDilatancy(const Dictionary& law, const Dictionary& closure) const {
+    if (!law_->takesDilatancy())
+        law.fail("type", fmt::format("'{}' has no plastic potential that takes the dilatancy "
+                                     "closure's angle, so phi_s would not move towards phi_eq; "
+                                     "allowed with a closure: DruckerPragerNonAssociated",
+                                     law.get<std::string>("type")));
+    const double psi = dilatancy_->angle(phi0_), limit = M_PI / 4.0;
+    if (std::abs(psi) > limit)
+        closure.fail("K3",
+                     fmt::format("the initial packing phi0 = {} has the dilatancy angle {:.3g} "
+                                 "deg by Eq. 8, beyond the limit of 45 deg: allowed "
+                                 "K3 |phi0 - phiEq| <= 1",
+                                 phi0_, psi * 180.0 / M_PI));
+    if (law_->plasticModulus(psi) <= 0.0)
+        closure.fail("K3", fmt::format("at the initial packing phi0 = {} (psi = {:.3g} deg by Eq. "
+                                       "8) the compacting plastic potential leaves plastic flow "
+                                       "no positive modulus ({:.3g} Pa): allowed a smaller "
+                                       "K3 |phi0 - phiEq| or a smaller Poisson's ratio",
+                                       phi0_, psi * 180.0 / M_PI, law_->plasticModulus(psi)));
 }
 
 template <int D>
@@ -74,6 +103,7 @@ void ElastoPlastic<D>::configure(const Dictionary& soil, const SceneFacts<D>& sc
     artificialStress_ = Registry<ArtificialStress>::instance().create(stressDict)->coefficients();
     stressName_ = stressDict.get<std::string>("type");
     requestedTimeStep_ = soil.get<double>("timeStep", allowed::nonNegative());
+    kernelGradientCorrection_ = soil.get<bool>("kernelGradientCorrection");
     Dictionary diffusionDict = soil.sub("stressDiffusion");
     stressDiffusion_ = Registry<DensityDiffusion>::instance().create(diffusionDict)->coefficients();
     stressDiffusionName_ = diffusionDict.get<std::string>("type");
@@ -84,8 +114,8 @@ void ElastoPlastic<D>::configure(const Dictionary& soil, const SceneFacts<D>& sc
                                                stressDiffusionName_));
 }
 
-// The solid volume fraction phi_s is a field only where it is known: the closure evolves it
-// (Eq. 7) or the case gives phi0.
+// The solid volume fraction phi_s is a field only where it is known: the closure needs it or the
+// case gives phi0. It is not integrated: the skeleton's density sets it (stateChanged).
 template <int D> std::vector<FieldSpec> ElastoPlastic<D>::fields() const {
     using K = FieldKind;
     std::vector<FieldSpec> out = {{"density", K::scalar, "kg/m^3", true, true, true},
@@ -94,8 +124,7 @@ template <int D> std::vector<FieldSpec> ElastoPlastic<D>::fields() const {
                                   {kPlasticStrain, K::scalar, "-", true, true, true},
                                   {"psi", K::scalar, "rad", false, true, true},
                                   {"acceleration", K::vector, "m/s^2", false, false, false}};
-    if (hasVolumeFraction_)
-        out.push_back({kVolumeFraction, K::scalar, "-", dilatancy_->evolves(), true, true});
+    if (hasVolumeFraction_) out.push_back({kVolumeFraction, K::scalar, "-", false, true, true});
     return out;
 }
 
@@ -185,39 +214,58 @@ namespace {
 
 /// The soil's terms, assembled from the case's selection: artificial viscosity (AV; against
 /// walls AVW), artificial stress (AS) and stress diffusion (DIFF), the last two among soil
-/// particles only.
-template <bool AV, bool AVW, bool AS, bool DIFF> struct SoilSelection {
+/// particles only, and the kernel gradient correction (KGC), whose corrected velocity gradient
+/// gives the density rate in place of the continuity sum.
+template <bool AV, bool AVW, bool AS, bool DIFF, bool KGC> struct SoilSelection {
+    static constexpr bool corrected = KGC;
     using Own =
-        TermList<term::SoilContinuity, term::VelocityGradient, term::StressDivergence,
+        TermList<Optional<!KGC, term::SoilContinuity>, term::VelocityGradient,
+                 Optional<KGC, term::KernelMoment>, term::StressDivergence,
                  Optional<AV, term::SoilArtificialViscosity>, Optional<AS, term::ArtificialStress>,
                  Optional<DIFF, term::StressDiffusion>>;
-    using Walls = TermList<term::SoilContinuity, term::VelocityGradient, term::StressDivergence,
+    using Walls = TermList<Optional<!KGC, term::SoilContinuity>, term::VelocityGradient,
+                           Optional<KGC, term::KernelMoment>, term::StressDivergence,
                            Optional<AVW, term::SoilArtificialViscosity>>;
     /// Against a wall set with Coulomb friction (its wallFriction), picked once per set.
-    using CoulombWalls =
-        TermList<term::SoilContinuity, term::VelocityGradient, term::CoulombWallStress,
-                 Optional<AVW, term::SoilArtificialViscosity>>;
+    using CoulombWalls = TermList<Optional<!KGC, term::SoilContinuity>, term::VelocityGradient,
+                                  Optional<KGC, term::KernelMoment>, term::CoulombWallStress,
+                                  Optional<AVW, term::SoilArtificialViscosity>>;
 };
 
 /// Calls f(PER, SoilSelection<...>{}) for the case: the one dispatch from the selection to a
 /// loop, once per rate evaluation, never per pair. (AVW without AV is not a case: av.walls only
 /// matters where the viscosity is active.)
-template <class F> void withSoilTerms(bool periodic, bool av, bool avw, bool as, bool diff, F&& f) {
+template <class F>
+void withSoilTerms(bool periodic, bool av, bool avw, bool as, bool diff, bool kgc, F&& f) {
     withBool(periodic, [&](auto PER) {
         withBool(as, [&](auto AS) {
             withBool(diff, [&](auto DIFF) {
-                auto run = [&](auto AV, auto AVW) {
-                    f(PER, SoilSelection<AV.value, AVW.value, AS.value, DIFF.value>{});
-                };
-                if (!av)
-                    run(std::false_type{}, std::false_type{});
-                else if (!avw)
-                    run(std::true_type{}, std::false_type{});
-                else
-                    run(std::true_type{}, std::true_type{});
+                withBool(kgc, [&](auto KGC) {
+                    auto run = [&](auto AV, auto AVW) {
+                        f(PER,
+                          SoilSelection<AV.value, AVW.value, AS.value, DIFF.value, KGC.value>{});
+                    };
+                    if (!av)
+                        run(std::false_type{}, std::false_type{});
+                    else if (!avw)
+                        run(std::true_type{}, std::false_type{});
+                    else
+                        run(std::true_type{}, std::true_type{});
+                });
             });
         });
     });
+}
+
+/// The velocity gradient times the inverse kernel moment B (term::KernelMoment), exact for a
+/// linear field; where B is near singular (a particle with too few neighbours to span every
+/// direction, torn off a free surface) the uncorrected gradient is kept.
+template <int D>
+Eigen::Matrix<double, D, D> correctedGradient(const Eigen::Matrix<double, D, D>& gradV,
+                                              const Eigen::Matrix<double, D, D>& B) {
+    const double det = B.determinant();
+    if (!(det > 0.1)) return gradV;
+    return gradV * B.inverse();
 }
 
 } // namespace
@@ -240,7 +288,8 @@ template <int D> void ElastoPlastic<D>::computeRates(PhaseState<D>& s) {
             prepareParticleTerms(*s.images[m].set, imageStressOverRho2_[m],
                                  imageArtificialStress_[m]);
         withSoilTerms(periodic, av_.active(), av_.active() && av_.walls, artificialStress_.active(),
-                      stressDiffusion_.active(), [&](auto per, auto selection) {
+                      stressDiffusion_.active(), kernelGradientCorrection_,
+                      [&](auto per, auto selection) {
                           soilRates<decltype(per)::value, decltype(selection)>(s);
                       });
     }
@@ -516,9 +565,19 @@ void ElastoPlastic<D>::soilRates(PhaseState<D>& s) {
                                                                   list.size(i), k, sums);
         }
         for (int d = 0; d < D; ++d) acc[i][d] = (sums.a[d] + g[d]) - damp * v[i][d];
-        drho[i] = sums.drho;
+        Mat gradV;
         for (int a = 0; a < D; ++a)
-            for (int b = 0; b < D; ++b) velocityGradient_[i](a, b) = sums.gradV[a][b];
+            for (int b = 0; b < D; ++b) gradV(a, b) = sums.gradV[a][b];
+        if constexpr (Selection::corrected) {
+            Mat B;
+            for (int a = 0; a < D; ++a)
+                for (int b = 0; b < D; ++b) B(a, b) = sums.moment[a][b];
+            gradV = correctedGradient<D>(gradV, B);
+            drho[i] = -rho[i] * gradV.trace(); // Eq. 1 with the corrected divergence
+        } else {
+            drho[i] = sums.drho;
+        }
+        velocityGradient_[i] = gradV;
         maxMu_[i] = sums.mu;
         if (coulomb)
             wallContact_[i] = {Eigen::Map<const Vec<D>>(sums.push.data()), sums.frictionBound};
@@ -549,22 +608,18 @@ template <int D> void ElastoPlastic<D>::constitutiveRates(PhaseState<D>& s) {
     const auto sigma = stressColumns<D>(std::as_const(s.set));
     const auto rate = stressColumns<D>(s.set, true);
     auto& plasticRate = s.set.scalar(rateName(kPlasticStrain));
-    const bool evolves = dilatancy_->evolves();
+    const bool closure = dilatancy_->active();
     const double* phi = hasVolumeFraction_ ? s.set.scalar(kVolumeFraction).data() : nullptr;
-    double* phiRate = evolves ? s.set.scalar(rateName(kVolumeFraction)).data() : nullptr;
     const double dt = s.lastDt;
     const bool diffuse = stressDiffusion_.active();
     const auto n = static_cast<std::ptrdiff_t>(s.set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const DeformationRate d = deformation<D>(velocityGradient_[i]);
-        const double psi = evolves ? dilatancy_->angle(phi[i]) : 0.0;
+        const double psi = closure ? dilatancy_->angle(phi[i]) : 0.0;
         const StressRate r = law_->rate(loadTensor<D>(sigma, i), d, psi, dt);
         storeTensor<D>(rate, i, diffuse ? Tensor3(r.rate + stressDiffusionRate_[i]) : r.rate);
         plasticRate[i] = r.plasticStrain;
-        if (evolves)
-            phiRate[i] =
-                dilatancy_->volumeFractionRate(phi[i], sqrtJ2(d.strain)); // |gamma dot|, Eq. 7
     }
 }
 
@@ -601,12 +656,17 @@ template <int D> void ElastoPlastic<D>::stateChanged(PhaseState<D>& s) {
     auto& plastic = s.set.scalar(kPlasticStrain);
     auto& meanStress = s.set.scalar(kMeanStress);
     auto& psiField = s.set.scalar("psi");
-    const bool evolves = dilatancy_->evolves();
-    const double* phi = hasVolumeFraction_ ? s.set.scalar(kVolumeFraction).data() : nullptr;
+    const bool closure = dilatancy_->active();
+    const double* rho = s.set.scalar("density").data();
+    double* phi = hasVolumeFraction_ ? s.set.scalar(kVolumeFraction).data() : nullptr;
+    // The grains keep their volume m / rho~_s (rho~_s = rho0 / phi0), so phi_s = rho / rho~_s:
+    // bit for bit the fraction the mixture's Eq. 23 and pore pressure see (TwoFluidMixture.h).
+    const double grainDensity = rho0_ / phi0_;
     const auto n = static_cast<std::ptrdiff_t>(s.set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const double psi = evolves ? dilatancy_->angle(phi[i]) : 0.0;
+        if (phi) phi[i] = rho[i] / grainDensity;
+        const double psi = closure ? dilatancy_->angle(phi[i]) : 0.0;
         Tensor3 sigma = loadTensor<D>(comp, i);
         plastic[i] += law_->returnToYieldSurface(sigma, psi);
         storeTensor<D>(comp, i, sigma);
@@ -622,9 +682,12 @@ std::vector<std::string> ElastoPlastic<D>::describe(const std::string& name) con
                               name, law_->describe(), rho0_, soundSpeed_));
     out.push_back(fmt::format("  {} dilatancy closure {}{}", name, dilatancyName_,
                               hasVolumeFraction_ ? fmt::format(", phi0 {}", phi0_) : ""));
-    std::vector<std::string> terms = {"continuity", "stress divergence", "Jaumann stress rate"};
+    std::vector<std::string> terms = {kernelGradientCorrection_
+                                          ? "continuity from the corrected velocity gradient"
+                                          : "continuity",
+                                      "stress divergence", "Jaumann stress rate"};
     if (law_->yields()) terms.push_back("plastic return (tension cracking, stress scaling)");
-    if (dilatancy_->evolves()) terms.push_back("dilatancy (volume fraction)");
+    if (dilatancy_->active()) terms.push_back("dilatancy (psi from the skeleton's phi_s)");
     if (av_.active())
         terms.push_back(fmt::format("artificial viscosity {} (alpha {}, beta {}{})", avName_,
                                     av_.alpha, av_.beta, av_.walls ? ", walls" : ""));
@@ -641,7 +704,7 @@ std::vector<std::string> ElastoPlastic<D>::describe(const std::string& name) con
     if (scene_.gravity.norm() > 0) terms.push_back("gravity");
     out.push_back(fmt::format("  {} active terms: {}", name, fmt::join(terms, ", ")));
     withSoilTerms(false, av_.active(), av_.active() && av_.walls, artificialStress_.active(),
-                  stressDiffusion_.active(), [&](auto, auto selection) {
+                  stressDiffusion_.active(), kernelGradientCorrection_, [&](auto, auto selection) {
                       using Select = decltype(selection);
                       out.push_back(fmt::format("  {0} pair loop ({0} <- {0}): {1}", name,
                                                 fmt::join(Select::Own::names(), ", ")));

@@ -2,11 +2,12 @@
 // Soil as an elasto-plastic continuum (the seed paper's solid phase without water: Eq. 22 first
 // sum, Eqs. 10-17 and 27-28; Bui et al. 2008): continuity, momentum with the stress divergence,
 // the Jaumann stress rate of a registered soil law with its plastic return, an optional
-// dilatancy closure (Eqs. 7-8), artificial viscosity, artificial stress and stress diffusion,
-// against dynamic wall particles that carry the Adami stress and a mirrored velocity. Its pair
-// loop is fused from the terms of src/terms/soil, assembled from the case's selection, and
-// gathers over the scene's neighbour lists in double precision (the stresses span orders of
-// magnitude).
+// dilatancy closure (Eqs. 7-8: psi from the skeleton's own phi_s = phi0 rho / rho0, which the
+// law's plastic potential moves at Eq. 7's rate), artificial viscosity, artificial stress and
+// stress diffusion, against dynamic wall particles that carry the Adami stress and a mirrored
+// velocity. Its pair loop is fused from the terms of src/terms/soil, assembled from the case's
+// selection, and gathers over the scene's neighbour lists in double precision (the stresses span
+// orders of magnitude).
 
 #include "models/densityDiffusion/DensityDiffusion.h"
 #include "models/dilatancy/Dilatancy.h"
@@ -82,6 +83,7 @@ public:
 
 private:
     const KernelTable& kernel() const { return *scene_.kernel; }
+    void checkDilatancy(const Dictionary& law, const Dictionary& closure) const;
     void initialStress(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
                        std::size_t last);
     void addGeostaticStress(ParticleSet<D>& phase, const Dictionary& geostatic, std::size_t first,
@@ -108,6 +110,8 @@ private:
     bool hasVolumeFraction_ = false;
     double dampingCoefficient_ = 0.0, dampingEndTime_ = 0.0;
     double requestedTimeStep_ = 0.0; ///< phases.<name>.timeStep of sphSchemes; 0: adaptive
+    /// The velocity gradient times the inverse kernel moment, and the density rate from it.
+    bool kernelGradientCorrection_ = false;
     SceneFacts<D> scene_{};
 
     // Per-particle terms of the current rate evaluation, computed once and read by every pair.

@@ -105,8 +105,9 @@ template <int D, bool PER> struct SoilGeometry {
 template <int D> struct SoilAccumulator {
     std::array<double, D> a{};
     std::array<std::array<double, D>, D> gradV{};
-    double drho = 0.0, mu = 0.0;    ///< mu: max |h v.x / (r^2 + eta^2)| (time step)
-    std::array<double, 6> dsigma{}; ///< the stress diffusion's rate
+    std::array<std::array<double, D>, D> moment{}; ///< term::KernelMoment's B
+    double drho = 0.0, mu = 0.0;                   ///< mu: max |h v.x / (r^2 + eta^2)| (time step)
+    std::array<double, 6> dsigma{};                ///< the stress diffusion's rate
     /// Against Coulomb walls (term::CoulombWallStress): their normal push on the particle and mu
     /// times it, summed over the pairs.
     std::array<double, D> push{};
