@@ -3,11 +3,15 @@
 // column's top comes down (scour where it stood), its foot runs out (a "dune" where the floor
 // was bare). Metric: postProcessing/scour.csv has a row per write time, zero at the first, a
 // positive depth inside the column and a positive crest beyond it at the last; a profile file per
-// time. The measures themselves are tested on cut beds in tests/unit/ScourProfileTest.cpp.
+// time. The erosion budget: the columns are there, zero at the first time, and at every time the
+// budget closes within kBudgetTolerance of the column's volume with no particle lost; the collapse
+// moves soil out of the column's region (eroded > 0) onto the floor (deposited > 0). The measures
+// themselves are tested on cut beds in tests/unit/ScourProfileTest.cpp.
 
 #include <gtest/gtest.h>
 
 #include "TestSupport.h"
+#include "io/ScourProfile.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -48,7 +52,9 @@ TEST(ScourProfileApp, ACollapsingColumnScoursItsTopAndRunsOut) {
               0);
     std::string header;
     const auto rows = readCsv(dir + "/postProcessing/scour.csv", header);
-    EXPECT_EQ(header, "t,axisDepth,maxDepth,maxDepthAt,width,crestHeight,crestAt");
+    EXPECT_EQ(header, "t,axisDepth,maxDepth,maxDepthAt,width,crestHeight,crestAt,"
+                      "axisErosionDepth,maxErosionDepth,dropArea,riseArea,eroded,deposited,"
+                      "settlement,suspended,lost,residual,residualFraction");
     ASSERT_EQ(rows.size(), 4u); // t = 0, 0.05, 0.1, 0.15
     for (int k : {1, 2, 4, 5}) EXPECT_EQ(rows.front()[k], 0.0) << "no scour at the start";
     const auto& last = rows.back();
@@ -60,4 +66,14 @@ TEST(ScourProfileApp, ACollapsingColumnScoursItsTopAndRunsOut) {
     for (const char* t : {"0", "0.05", "0.1", "0.15"})
         EXPECT_TRUE(fs::exists(dir + "/postProcessing/scourProfile_" + std::string(t) + ".csv"))
             << t;
+    for (std::size_t k = 7; k < 18; ++k) EXPECT_EQ(rows.front()[k], 0.0) << "column " << k;
+    for (const auto& row : rows) {
+        EXPECT_EQ(row[15], 0.0) << "no soil lost at t = " << row[0];
+        EXPECT_LT(std::abs(row[17]), kBudgetTolerance) << "the budget closes at t = " << row[0];
+    }
+    EXPECT_GT(last[11], 0.0) << "soil left the column's region";
+    EXPECT_GT(last[12], 0.0) << "onto the floor";
+    std::string profileHeader;
+    readCsv(dir + "/postProcessing/scourProfile_0.15.csv", profileHeader);
+    EXPECT_EQ(profileHeader, "x,surface,depth,settlement,erosionDepth");
 }

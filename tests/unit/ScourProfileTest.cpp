@@ -2,12 +2,24 @@
 // lattice particles with a crater and a dune cut to known sizes. Reference: the sizes cut.
 // Tolerance: a column width (the profile's resolution) for positions and widths, exact for
 // depths on the lattice.
+//
+// The erosion budget (ScourProfileErosion) on the same beds, each particle followed by its id:
+// compacted in place, dug into a dune, lifted into suspension, lost. Reference: the volumes moved
+// (exact sums of the particles' m / rho). Tolerance: exact (1e-12) for the particle sums; for the
+// surface's drop the top half particle's compaction, (1 - s) dx/2 per column (the surface takes
+// the top particle's half height as dx/2 whatever its packing); the budget within
+// kBudgetTolerance. Each test also fails the old measure, the surface drop taken as the crater.
 
 #include "io/ScourProfile.h"
 
+#include "core/Error.h"
+
 #include <gtest/gtest.h>
 
+#include "TestSupport.h"
+
 #include <cmath>
+#include <functional>
 
 using namespace tfsph;
 
@@ -129,4 +141,254 @@ TEST(ScourProfile, RadialProfileOfAConicalCraterIn3D) {
     const ScourMeasures m = measureScour(p0, p1, 0.0);
     EXPECT_NEAR(m.axisDepth, 0.02, 0.01 + 1e-9);
     EXPECT_NEAR(m.width, 0.10, 3 * kDx);
+}
+
+namespace {
+
+/// Particles with ids 0, 1, ... and the volume dx^2 (2D) or dx^3 (3D) each, read from `source`.
+SoilParticles particles(const std::vector<std::array<double, 3>>& points, int dimension,
+                        const std::string& source = "initial.vtp") {
+    SoilParticles p{source, points, {}, {}};
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        p.id.push_back(static_cast<std::int64_t>(i));
+        p.volume.push_back(std::pow(kDx, dimension));
+    }
+    return p;
+}
+
+/// The 2D profile over [0, 0.5) in columns dx wide on the floor y = 0.
+ProfileLayout layout2D() {
+    return {2, {0, 0}, 0.0, 0.5, kDx, kDx, 0.0};
+}
+
+/// Moves every particle of `p` with `where(x)` down towards the floor by the factor s, its density
+/// raised by 1/s (mass kept: volume times s). Returns the volume the moved particles lost.
+double compact(SoilParticles& p, double s, const std::function<bool(double)>& where) {
+    double lost = 0.0;
+    for (std::size_t i = 0; i < p.points.size(); ++i) {
+        if (!where(p.points[i][0])) continue;
+        p.points[i][1] *= s;
+        lost += (1 - s) * p.volume[i];
+        p.volume[i] *= s;
+    }
+    return lost;
+}
+
+/// The crater of CraterAndDuneOfKnownSize: 0.03 m deep at x = 0.25, 0.12 m wide at the top.
+double cutDepth(double x) {
+    return std::max(0.0, 0.03 * (1.0 - std::abs(x - 0.25) / 0.06));
+}
+bool underCrater(double x) {
+    return std::abs(x - 0.25) < 0.06;
+}
+
+/// The flat bed of `bed` split: the particles (ids kept) inside the crater's cut and the rest.
+std::pair<SoilParticles, SoilParticles> dig(const SoilParticles& flat) {
+    SoilParticles cut{"now.vtp", {}, {}, {}}, rest{"now.vtp", {}, {}, {}};
+    for (std::size_t i = 0; i < flat.points.size(); ++i) {
+        const auto& q = flat.points[i];
+        SoilParticles& to = q[1] + 0.5 * kDx > 0.1 - cutDepth(q[0]) + 1e-9 ? cut : rest;
+        to.points.push_back(q);
+        to.id.push_back(flat.id[i]);
+        to.volume.push_back(flat.volume[i]);
+    }
+    return {cut, rest};
+}
+
+/// `extra` appended to `p`, placed at `where(j)` (the j-th of them).
+void place(SoilParticles& p, const SoilParticles& extra,
+           const std::function<std::array<double, 3>(std::size_t)>& where) {
+    for (std::size_t j = 0; j < extra.points.size(); ++j) {
+        p.points.push_back(where(j));
+        p.id.push_back(extra.id[j]);
+        p.volume.push_back(extra.volume[j]);
+    }
+}
+
+} // namespace
+
+TEST(ScourProfileErosion, TheFirstOutputAgainstItselfIsAllZero) {
+    const auto initial = particles(bed(0.0, 0.5, none, none), 2);
+    const ErosionBudget budget(initial, layout2D());
+    EXPECT_NEAR(budget.bedVolume(), 0.05, 1e-12);
+    const ErosionMeasures m = budget.measure(initial);
+    for (double v : {m.dropArea, m.riseArea, m.eroded, m.deposited, m.settlement, m.suspended,
+                     m.lost, m.residual})
+        EXPECT_EQ(v, 0.0);
+}
+
+TEST(ScourProfileErosion, UniformCompactionIsSettlementNotErosion) {
+    // (a) The whole bed compacted to s = 0.9 of its height, no particle leaving: the surface
+    // drops 9.5 mm, none of it erosion.
+    const double s = 0.9;
+    const auto initial = particles(bed(0.0, 0.5, none, none), 2);
+    auto now = initial;
+    const double volumeLost = compact(now, s, [](double) { return true; });
+    const ErosionBudget budget(initial, layout2D());
+    const ErosionMeasures m = budget.measure(now);
+    EXPECT_EQ(m.eroded, 0.0) << "the old measure would call the drop " << m.dropArea << " eroded";
+    EXPECT_EQ(m.deposited, 0.0);
+    EXPECT_EQ(m.suspended, 0.0);
+    EXPECT_NEAR(m.settlement, volumeLost, 1e-12);
+    EXPECT_NEAR(m.settlement, (1 - s) * 0.05, 1e-12);
+    EXPECT_NEAR(m.dropArea, m.settlement, (1 - s) * 0.5 * kDx * 0.5 + 1e-12);
+    EXPECT_LT(std::abs(m.residualFraction), kBudgetTolerance);
+    const ScourMeasures asToday = measureScour(budget.initialSurface(), m.surface, 0.25);
+    const ScourMeasures erosion = measureScour(budget.initialSurface(), m.erosionSurface, 0.25);
+    EXPECT_NEAR(asToday.axisDepth, (1 - s) * (0.1 - 0.5 * kDx), 1e-12);
+    EXPECT_EQ(erosion.axisDepth, 0.0) << "no crater by erosion";
+    for (std::size_t k = 0; k < m.settlementDepth.size(); ++k)
+        EXPECT_NEAR(m.settlementDepth[k], (1 - s) * 0.1, 1e-12) << "column " << k;
+}
+
+TEST(ScourProfileErosion, ACraterDugIntoADuneOverACompactedBed) {
+    // (b) The crater's particles piled into a dune 10 columns wide on the bed at x = 0.35, the
+    // soil left under the crater compacted to s = 0.95 (as under a jet): the eroded area is the
+    // crater's, the deposited the dune's; the surface's drop is both crater and settlement.
+    const double s = 0.95;
+    const auto initial = particles(bed(0.0, 0.5, none, none), 2);
+    auto [cut, now] = dig(initial);
+    const double craterArea = static_cast<double>(cut.points.size()) * kDx * kDx;
+    const double volumeLost = compact(now, s, underCrater);
+    place(now, cut, [](std::size_t j) {
+        return std::array<double, 3>{0.355 + static_cast<double>(j % 10) * kDx,
+                                     0.105 + static_cast<double>(j / 10) * kDx, 0.0};
+    });
+    const ErosionBudget budget(initial, layout2D());
+    const ErosionMeasures m = budget.measure(now);
+    EXPECT_NEAR(m.eroded, craterArea, 1e-12);
+    EXPECT_NEAR(m.deposited, craterArea, 1e-12);
+    EXPECT_NEAR(m.riseArea, craterArea, 1e-12) << "the dune on the surface";
+    EXPECT_NEAR(m.settlement, volumeLost, 1e-12);
+    EXPECT_GT(m.settlement, 0.1 * craterArea);
+    EXPECT_NEAR(m.dropArea, craterArea + m.settlement, (1 - s) * 0.5 * kDx * 0.12 + 1e-12)
+        << "the old measure: all of it the crater";
+    EXPECT_EQ(m.suspended, 0.0);
+    EXPECT_LT(std::abs(m.residualFraction), kBudgetTolerance);
+    const ScourMeasures asToday = measureScour(budget.initialSurface(), m.surface, 0.25);
+    const ScourMeasures erosion = measureScour(budget.initialSurface(), m.erosionSurface, 0.25);
+    EXPECT_NEAR(erosion.axisDepth, 0.03, 1e-12) << "the crater cut";
+    EXPECT_GT(asToday.axisDepth, 0.03 + 0.5 * (1 - s) * 0.07) << "crater and settlement";
+}
+
+TEST(ScourProfileErosion, GrainsLiftedIntoSuspensionAreErodedNotBed) {
+    // (c) The crater's particles held 2.5 dx apart (suspended, kSuspendedGap) over the crater,
+    // the bed under it compacted to s = 0.95: eroded and suspended, not deposited, not the bed.
+    const double s = 0.95;
+    const auto initial = particles(bed(0.0, 0.5, none, none), 2);
+    auto [cut, now] = dig(initial);
+    const double craterArea = static_cast<double>(cut.points.size()) * kDx * kDx;
+    compact(now, s, underCrater);
+    const SurfaceProfile bedOnly = ErosionBudget(initial, layout2D()).measure(now).surface;
+    place(now, cut, [](std::size_t j) {
+        return std::array<double, 3>{0.195 + static_cast<double>(j % 12) * kDx,
+                                     0.1 + 2.5 * kDx * static_cast<double>(j / 12 + 1), 0.0};
+    });
+    const ErosionBudget budget(initial, layout2D());
+    const ErosionMeasures m = budget.measure(now);
+    EXPECT_NEAR(m.eroded, craterArea, 1e-12);
+    EXPECT_NEAR(m.suspended, craterArea, 1e-12);
+    EXPECT_EQ(m.deposited, 0.0) << "suspended grains are not a dune";
+    EXPECT_EQ(m.riseArea, 0.0);
+    EXPECT_GT(m.dropArea, craterArea + 0.25 * m.settlement) << "the old measure's crater";
+    for (std::size_t k = 0; k < m.surface.height.size(); ++k)
+        EXPECT_EQ(m.surface.height[k], bedOnly.height[k]) << "column " << k;
+    EXPECT_NEAR(measureScour(budget.initialSurface(), m.erosionSurface, 0.25).axisDepth, 0.03,
+                1e-12);
+    EXPECT_LT(std::abs(m.residualFraction), kBudgetTolerance);
+}
+
+TEST(ScourProfileErosion, SoilLostFromTheOutputLeavesTheBudgetOpen) {
+    // (d) The crater's particles gone from the output (mass lost, 3.6 % of the bed): the
+    // surface shows a crater that no particle explains; the residual says so.
+    const auto initial = particles(bed(0.0, 0.5, none, none), 2);
+    const auto [cut, now] = dig(initial);
+    const double craterArea = static_cast<double>(cut.points.size()) * kDx * kDx;
+    const ErosionBudget budget(initial, layout2D());
+    const ErosionMeasures m = budget.measure(now);
+    EXPECT_EQ(m.eroded, 0.0);
+    EXPECT_NEAR(m.lost, craterArea, 1e-12);
+    EXPECT_NEAR(m.dropArea, craterArea, 1e-12);
+    EXPECT_NEAR(m.residual, craterArea, 1e-12);
+    EXPECT_GT(m.residualFraction, kBudgetTolerance) << "reported as not closed";
+}
+
+TEST(ScourProfileErosion, ABedsEdgeInsideAWideColumnIsBudgetedPerSpacing) {
+    // A bed x in [0, 0.25) under profile columns 2 dx wide: the edge column [0.24, 0.26) is half
+    // bed. Its face slumps: the top 3 particles of x = 0.245 land on the floor at x = 0.255, soil
+    // that left the bed although it stays in the wide column under its initial surface.
+    const auto initial = particles(bed(0.0, 0.25, none, none), 2);
+    auto now = initial;
+    int moved = 0;
+    for (auto& q : now.points)
+        if (std::abs(q[0] - 0.245) < 1e-9 && q[1] > 0.07) {
+            q = {0.255, q[1] - 0.07, 0.0};
+            ++moved;
+        }
+    ASSERT_EQ(moved, 3);
+    const ErosionBudget budget(initial, {2, {0, 0}, 0.0, 0.5, 2 * kDx, kDx, 0.0});
+    const ErosionMeasures m = budget.measure(now);
+    EXPECT_NEAR(m.eroded, 3 * kDx * kDx, 1e-12) << "a budget in the wide columns finds none";
+    EXPECT_NEAR(m.deposited, 3 * kDx * kDx, 1e-12);
+    EXPECT_NEAR(m.dropArea, 3 * kDx * kDx, 1e-12);
+    EXPECT_NEAR(m.riseArea, 3 * kDx * kDx, 1e-12);
+    EXPECT_NEAR(m.residual, 0.0, 1e-12);
+}
+
+TEST(ScourProfileErosion, CompactionOfAHalfBedIn3DIsSettlement) {
+    // A bed on one side of a mirror through the jet's axis (half of every ring about it),
+    // compacted to s = 0.9: volumes in m^3, the rings' footprints half their area.
+    const double s = 0.9;
+    std::vector<std::array<double, 3>> points;
+    for (double x = 0.005; x < 0.4; x += kDx)
+        for (double y = 0.205; y < 0.4; y += kDx)
+            for (double z = 0.005; z < 0.05; z += kDx) points.push_back({x, y, z});
+    const auto initial = particles(points, 3);
+    auto now = initial;
+    for (std::size_t i = 0; i < now.points.size(); ++i) {
+        now.points[i][2] *= s;
+        now.volume[i] *= s;
+    }
+    const ErosionBudget budget(initial, {3, {0.2, 0.2}, 0.0, 0.2, kDx, kDx, 0.0});
+    EXPECT_NEAR(budget.bedVolume(), 0.05 * 0.5 * M_PI * 0.04, 0.05 * budget.bedVolume())
+        << "the half disc of radius 0.2 m";
+    const ErosionMeasures m = budget.measure(now);
+    EXPECT_EQ(m.eroded, 0.0);
+    EXPECT_NEAR(m.settlement, (1 - s) * budget.bedVolume(), 1e-12);
+    EXPECT_NEAR(m.dropArea, m.settlement, m.settlement * 0.5 * kDx / 0.05 + 1e-12);
+    EXPECT_LT(std::abs(m.residualFraction), kBudgetTolerance);
+    EXPECT_EQ(measureScour(budget.initialSurface(), m.erosionSurface, 0.0).axisDepth, 0.0);
+}
+
+TEST(ScourProfileErosion, MissingArraysAndForeignIdsAreErrorsNamingFileAndArray) {
+    VtpData data;
+    data.points = {{0.005, 0.005, 0}, {0.015, 0.005, 0}};
+    data.arrays["mass"] = {1, {0.185, 0.185}};
+    data.arrays["density"] = {1, {1850, 1850}};
+    std::string e = test::errorOf([&] { soilParticles(data, "VTK/soil/soil_000000.vtp"); });
+    EXPECT_NE(e.find("VTK/soil/soil_000000.vtp"), std::string::npos) << e;
+    EXPECT_NE(e.find("'id'"), std::string::npos) << e;
+    data.arrays["id"] = {1, {0, 1}};
+    data.arrays.erase("mass");
+    e = test::errorOf([&] { soilParticles(data, "soil_000004.vtp"); });
+    EXPECT_NE(e.find("'mass'"), std::string::npos) << e;
+    data.arrays["mass"] = {1, {0.185}};
+    e = test::errorOf([&] { soilParticles(data, "soil_000004.vtp"); });
+    EXPECT_NE(e.find("'mass' has 1 values"), std::string::npos) << e;
+    data.arrays["mass"] = {1, {0.185, 0.185}};
+    const SoilParticles initial = soilParticles(data, "soil_000000.vtp");
+    EXPECT_NEAR(initial.volume[1], 1e-4, 1e-16);
+
+    const ErosionBudget budget(initial, {2, {0, 0}, 0.0, 0.02, kDx, kDx, 0.0});
+    SoilParticles foreign = initial;
+    foreign.source = "soil_000007.vtp";
+    foreign.id[1] = 42;
+    e = test::errorOf([&] { budget.measure(foreign); });
+    EXPECT_NE(e.find("soil_000007.vtp: soil particle id 42 is not in the first output "
+                     "soil_000000.vtp"),
+              std::string::npos)
+        << e;
+    foreign.id[1] = 0;
+    e = test::errorOf([&] { budget.measure(foreign); });
+    EXPECT_NE(e.find("soil_000007.vtp: soil particle id 0 appears twice"), std::string::npos) << e;
 }

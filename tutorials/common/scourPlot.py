@@ -1,7 +1,9 @@
 """Helpers shared by the jet tutorials' plot scripts: run tfsphScourProfile on a case and read
 what it writes (postProcessing/scour.csv and scourProfile_<t>.csv), the scour hole's
-characteristic length x_d of the seed paper's Fig. 8, and the figure of the profiles, the depths
-against time and the dimensionless profiles, and one figure per write time."""
+characteristic length x_d of the seed paper's Fig. 8, the erosion budget's check, and the figure
+of the profiles (the surface and the surface by erosion alone), the depths against time (as
+measured and by erosion alone), the dimensionless profiles and the erosion budget, and one figure
+per write time."""
 import glob
 import os
 import subprocess
@@ -19,17 +21,18 @@ def run_scour_profile(case, axis, start, end):
 
 def read_scour(pp):
     """postProcessing/scour.csv as a structured array (t, axisDepth, maxDepth, maxDepthAt, width,
-    crestHeight, crestAt)."""
+    crestHeight, crestAt, axisErosionDepth, maxErosionDepth, dropArea, riseArea, eroded,
+    deposited, settlement, suspended, lost, residual, residualFraction)."""
     return np.atleast_1d(np.genfromtxt(os.path.join(pp, "scour.csv"), delimiter=",", names=True))
 
 
 def read_profiles(pp):
-    """{t: (x, surface, depth)} of every postProcessing/scourProfile_<t>.csv."""
+    """{t: (x, surface, depth, erosionDepth)} of every postProcessing/scourProfile_<t>.csv."""
     out = {}
     for path in glob.glob(os.path.join(pp, "scourProfile_*.csv")):
         t = float(os.path.basename(path)[len("scourProfile_"):-len(".csv")])
         d = np.genfromtxt(path, delimiter=",", names=True)
-        out[t] = (d[d.dtype.names[0]], d["surface"], d["depth"])
+        out[t] = (d[d.dtype.names[0]], d["surface"], d["depth"], d["erosionDepth"])
     return dict(sorted(out.items()))
 
 
@@ -53,7 +56,7 @@ def dimensionless(profiles, axis, times):
     """{t: (x/x_d, eps/eps_m)} of the profiles at `times` with a hole (Fig. 8)."""
     out = {}
     for t in times:
-        x, _, depth = profiles[t]
+        x, _, depth, _ = profiles[t]
         xd = half_depth_distance(x, depth, axis)
         if xd is not None and xd > 0:
             out[t] = ((x - axis) / xd, depth / depth.max())
@@ -94,6 +97,18 @@ def crater_checks(scour, dx, axis, coordinate="x"):
     ]
 
 
+def budget_check(scour, tolerance=0.02):
+    """The erosion budget at the last write time closes within `tolerance` of the initial bed's
+    volume (tfsphScourProfile's kBudgetTolerance), with the depth at the axis as measured and by
+    erosion alone: (label, passed, value)."""
+    last = scour[-1]
+    return ("erosion budget closes", abs(last["residualFraction"]) <= tolerance,
+            f"depth at the axis {1e3 * last['axisDepth']:.1f} mm, by erosion alone "
+            f"{1e3 * last['axisErosionDepth']:.1f} mm; eroded {last['eroded']:.3g}, deposited "
+            f"{last['deposited']:.3g}, settlement {last['settlement']:.3g}, suspended "
+            f"{last['suspended']:.3g}; residual {100 * last['residualFraction']:.2f} % of the bed")
+
+
 def report(header, checks, pp):
     """Prints the header and each check with PASS or FAIL; the exit status: 1 if one fails."""
     print(header)
@@ -104,19 +119,21 @@ def report(header, checks, pp):
 
 
 def plot_each(pp, profiles, title, xlabel="x [m]"):
-    """postProcessing/scourProfile_<t>.png beside each profile's CSV: the soil surface at t
-    against the first write time's."""
+    """postProcessing/scourProfile_<t>.png beside each profile's CSV: the soil surface at t and
+    the surface by erosion alone (the initial surface less the depth of the soil that left the
+    initial bed from each column) against the first write time's."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     first = next(iter(profiles))
-    x0, s0, _ = profiles[first]
-    for t, (x, s, _) in profiles.items():
+    x0, s0, _, _ = profiles[first]
+    for t, (x, s, _, erosion) in profiles.items():
         fig, ax = plt.subplots(figsize=(6, 3.2))
         ax.plot(x0, s0, "k--", lw=1, label=f"t = {first:g} s")
         ax.plot(x, s, lw=1.4, label=f"t = {t:g} s")
+        ax.plot(x, s0 - erosion, ":", lw=1.4, label=f"t = {t:g} s, by erosion alone")
         ax.set(xlabel=xlabel, ylabel="soil surface [m]", title=f"{title}, t = {t:g} s")
         ax.legend(fontsize=7)
         fig.tight_layout()
@@ -126,27 +143,39 @@ def plot_each(pp, profiles, title, xlabel="x [m]"):
         os.replace(path + ".tmp.png", path)
 
 
-def plot(path, title, profiles, scour, axis, shapes, equilibrium=None, xlabel="x [m]"):
-    """Three panels: the soil surface at the write times of `shapes` (and the first), the depths
-    against time (eps_m, the depth at the axis, the dune crest; `equilibrium` a horizontal line
-    with its label), and the dimensionless profiles eps/eps_m against x/x_d."""
+def plot(path, title, profiles, scour, axis, shapes, equilibrium=None, xlabel="x [m]",
+         volume="m$^2$ per m"):
+    """Four panels: the soil surface at the write times of `shapes` (and the first), solid, and by
+    erosion alone (the initial surface less the depth of the soil that left the initial bed from
+    each column), dotted; the depths against time (eps_m
+    and the depth at the axis, as measured and by erosion alone, the dune crest; `equilibrium` a
+    horizontal line with its label); the dimensionless profiles eps/eps_m against x/x_d; the
+    erosion budget against time in `volume` (m^2 per m in 2D, m^3 in 3D)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, ax = plt.subplots(1, 4, figsize=(20, 4.2))
     first = next(iter(profiles))
-    x0, s0, _ = profiles[first]
+    x0, s0, _, _ = profiles[first]
     ax[0].plot(x0, s0, "k--", lw=1, label=f"t = {first:g} s")
     for t in shapes:
-        x, s, _ = profiles[t]
-        ax[0].plot(x, s, lw=1.2, label=f"t = {t:g} s")
-    ax[0].set(xlabel=xlabel, ylabel="soil surface [m]", title="scour profiles")
+        x, s, _, erosion = profiles[t]
+        line, = ax[0].plot(x, s, lw=1.2, label=f"t = {t:g} s")
+        ax[0].plot(x, s0 - erosion, ":", lw=1.2, color=line.get_color())
+    ax[0].set(xlabel=xlabel, ylabel="soil surface [m]",
+              title="scour profiles (dotted: by erosion alone)")
     ax[0].legend(fontsize=7)
     ax[1].plot(scour["t"], scour["maxDepth"], "o-", ms=3, label=r"$\epsilon_m$")
-    ax[1].plot(scour["t"], scour["axisDepth"], "s-", ms=3, label="depth at the jet's axis")
-    ax[1].plot(scour["t"], scour["crestHeight"], "^-", ms=3, label=r"dune crest $\Delta\epsilon$")
+    ax[1].plot(scour["t"], scour["maxErosionDepth"], "o:", ms=3, color="C0",
+               label=r"$\epsilon_m$ by erosion alone")
+    ax[1].plot(scour["t"], scour["axisDepth"], "s-", ms=3, color="C1",
+               label="depth at the jet's axis")
+    ax[1].plot(scour["t"], scour["axisErosionDepth"], "s:", ms=3, color="C1",
+               label="depth at the axis by erosion alone")
+    ax[1].plot(scour["t"], scour["crestHeight"], "^-", ms=3, color="C2",
+               label=r"dune crest $\Delta\epsilon$")
     if equilibrium is not None:
         ax[1].axhline(equilibrium[0], color="r", ls=":", label=equilibrium[1])
     ax[1].set(xlabel="t [s]", ylabel="[m]", title="depths against time")
@@ -158,6 +187,15 @@ def plot(path, title, profiles, scour, axis, shapes, equilibrium=None, xlabel="x
     ax[2].invert_yaxis()
     if shapes:
         ax[2].legend(fontsize=7)
+    for name, label in (("eroded", "eroded (left the initial bed)"),
+                        ("deposited", "deposited (dune)"),
+                        ("settlement", "settlement (compaction in place)"),
+                        ("suspended", "suspended"), ("residual", "residual")):
+        ax[3].plot(scour["t"], scour[name], "o-", ms=3, label=label)
+    residual = 100 * scour[-1]["residualFraction"]
+    ax[3].set(xlabel="t [s]", ylabel=f"[{volume}]",
+              title=f"erosion budget (residual {residual:.2f} % of the bed)")
+    ax[3].legend(fontsize=7)
     fig.suptitle(title)
     fig.tight_layout()
     tmp = path + ".tmp.png"

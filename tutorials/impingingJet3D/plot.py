@@ -3,17 +3,20 @@
 
 Runs tfsphScourProfile on this case (the soil surface per write time in rings 2 dx wide about
 the jet's vertical axis through (0, 0)) and plots postProcessing/scour.png: the radial profiles
-at the write times, the depth at the axis, eps_m and the dune crest against time, and the
-dimensionless profiles eps/eps_m against r/r_d (the seed paper's Fig. 8). The axisymmetry is
-measured on the last write time's soil (tfsphToCsv): the bed's surface in three sectors of the
-half tank (0-60, 60-120, 120-180 degrees about the axis from +x), within 4 dx of the axis.
+at the write times, the depth at the axis, eps_m and the dune crest against time (the depths as
+measured and by erosion alone: the soil that left the initial bed, not the bed's settlement or
+flow in place), the dimensionless profiles eps/eps_m against r/r_d (the seed paper's Fig. 8) and
+the erosion budget (eroded, deposited, settlement, suspended, in m^3) against time. The
+axisymmetry is measured on the last write time's soil (tfsphToCsv): the bed's surface in three
+sectors of the half tank (0-60, 60-120, 120-180 degrees about the axis from +x), within 4 dx of
+the axis.
 
 Reference: impingingJet2D's crater (the seed paper's Figs. 14-16) about a round jet: deepest at
 the axis, a dune ring around it, the same in every direction. Metric and tolerance: at the last
 write time the crater is deepest within two rings of the axis, at least dx deep, deeper than at
 half the run, with a crest at least 0.1 dx above the initial level beyond it; the depth within 4
-dx of the axis differs between the sectors by at most 0.35 of its mean. Exit status 1 if one
-fails.
+dx of the axis differs between the sectors by at most 0.35 of its mean; the erosion budget
+closes within 2 % of the bed. Exit status 1 if one fails.
 """
 import math
 import os
@@ -23,8 +26,8 @@ import sys
 import numpy as np
 
 try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
-    from scourPlot import (crater_checks, dimensionless, plot, plot_each, read_profiles,
-                           read_scour, report, snapshot_times)
+    from scourPlot import (budget_check, crater_checks, dimensionless, plot, plot_each,
+                           read_profiles, read_scour, report, snapshot_times)
     from tfsphCase import app, case_from_args, number, write_times
 except ModuleNotFoundError:
     sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
@@ -62,7 +65,7 @@ def main():
     plot(os.path.join(pp, "scour.png"),
          f"{name}: round impinging jet, V_j 1 m/s, D_j 0.04 m, H_j 0.1 m (dx {dx:g} m)",
          profiles, scour, 0.0, dimensionless(profiles, 0.0, snapshot_times(profiles)),
-         xlabel="r [m]")
+         xlabel="r [m]", volume="m$^3$")
     soil_times = write_times(case, "soil")
     sectors = sector_depths(case, pp, dx, soil_times[0], soil_times[-1])
     spread = (sectors.max() - sectors.min()) / sectors.mean() if sectors.mean() > 0 else math.inf
@@ -70,6 +73,7 @@ def main():
         ("axisymmetric", spread <= 0.35,
          "depth near the axis by sector " + ", ".join(f"{1e3 * s:.1f}" for s in sectors)
          + f" mm (spread {spread:.2f} of the mean)"),
+        budget_check(scour),
     ]
     return report(f"{name}: {len(scour)} write times to t = {scour[-1]['t']:g} s", checks, pp)
 

@@ -4,10 +4,12 @@
 Runs tfsphScourProfile on this case (the soil surface per write time, columns 2 dx wide along x
 from the nozzle's exit at x = 0) and plots postProcessing/scour.png: the soil surface at the
 write times, the largest depth eps_m, the depth at the exit and the dune crest against time with
-the equilibrium depth of Chatterjee et al. (1994, the seed paper's Eq. 29,
-eps_m_inf / D_j = 0.775 F_j, F_j = V_j / sqrt(g D_j)), and the dimensionless profiles eps/eps_m
-against x/x_d (Fig. 8: x_d the distance from the exit to where the depth past its largest has
-fallen to eps_m / 2).
+the equilibrium depth of Chatterjee et al. (1994, the seed paper's Eq. 29, eps_m_inf / D_j =
+0.775 F_j, F_j = V_j / sqrt(g D_j)) (the depths as measured and by erosion alone: the soil that
+left the initial bed, not the bed's settlement or flow in place), the dimensionless profiles
+eps/eps_m against x/x_d (Fig. 8: x_d the distance from the exit to where the depth past its
+largest has fallen to eps_m / 2) and the erosion budget (eroded, deposited, settlement,
+suspended) against time.
 
 Reference: the seed paper's Figs. 7-8 and Eq. 29. Metric and tolerance: at the last write time
 the hole is at least one particle spacing deep and deeper than at half the run, a dune stands
@@ -15,7 +17,8 @@ downstream of its deepest point (crest at least 0.1 dx above the initial level),
 below Eq. 29's equilibrium (the run's fraction of it is reported: how far from equilibrium it
 is), and the dimensionless profiles of the second half of the run agree within 0.35 of eps/eps_m
 over the hole's downstream flank, x/x_d in [0, 1] (self-similar, Fig. 8; the dune beyond it is
-not part of the similarity). Exit status 1 if one fails.
+not part of the similarity); the erosion budget closes within 2 % of the bed. Exit status 1 if
+one fails.
 """
 import math
 import os
@@ -25,8 +28,9 @@ import sys
 import numpy as np
 
 try:  # tutorials/common, on PYTHONPATH once etc/tfsphSetup.sh is sourced (TFSPH_PYTHON)
-    from scourPlot import (dimensionless, plot, plot_each, read_profiles, read_scour, report,
-                           run_scour_profile, similarity_spread, snapshot_times)
+    from scourPlot import (budget_check, dimensionless, plot, plot_each, read_profiles,
+                           read_scour, report, run_scour_profile, similarity_spread,
+                           snapshot_times)
     from tfsphCase import case_from_args, number, vector
 except ModuleNotFoundError:
     sys.exit("plot.py: the tfsph Python helpers (tfsphCase) are not on PYTHONPATH: source "
@@ -76,6 +80,7 @@ def main():
          f"(eps_m_inf = 0.775 F_j D_j = {equilibrium:.3f} m)"),
         ("self-similar profiles (Fig. 8)", spread <= 0.35,
          f"spread of eps/eps_m {spread:.2f} over {len(second)} profiles, x/x_d in [0, 1]"),
+        budget_check(scour),
     ]
     return report(f"{name}: {len(scour)} write times to t = {last['t']:g} s", checks, pp)
 
