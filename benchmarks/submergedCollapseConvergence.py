@@ -2,11 +2,13 @@
 """Submerged collapse 2D: does the runout converge? Three spacings, loose and dense, to 0.6 s.
 
     benchmarks/submergedCollapseConvergence.py [--dx 0.01,0.005,0.0025] [--end-time 0.6]
-        [--write-interval 0.1] [--config 2p] [--reuse] [--out benchmarks/results/submergedCollapseConvergence]
+        [--write-interval 0.1] [--config 2p] [--reuse] [--kernel-gradient-correction]
+        [--out benchmarks/results/submergedCollapseConvergence]
 
 Copies tutorials/submergedCollapse2D loose (phi_s0 = 0.55) and dense (0.60) at each spacing, as
 benchmarks/submergedCollapse2D.py does, and runs each once to END_TIME (the tutorial's 0.6 s),
-writing every WRITE_INTERVAL. At every write time it measures, from the soil particles
+writing every WRITE_INTERVAL (with --kernel-gradient-correction, the soil's
+phases.soil.kernelGradientCorrection of system/sphSchemes set to true). At every write time it measures, from the soil particles
 (tfsphToCsv), four runouts of the column (H0 = W0 = 0.05 m) beyond its start:
   - gain: the farthest soil particle's x minus its x at t = 0 (the tutorial's metric), which a
     thin tail of single particles sets;
@@ -75,6 +77,15 @@ def measures(points, dx):
             "centroid": sum(x for x, _ in points) / len(points), "top": -max(near_wall)}
 
 
+def correct_kernel_gradient(case):
+    """The soil's velocity gradient with the kernel gradient correction (system/sphSchemes)."""
+    schemes = case / "system" / "sphSchemes"
+    text = schemes.read_text()
+    if "\n  soil:\n" not in text:
+        sys.exit(f"{schemes}: no 'soil:' entry under 'phases:'; update this script")
+    schemes.write_text(text.replace("\n  soil:\n", "\n  soil:\n    kernelGradientCorrection: true\n", 1))
+
+
 def run_case(args, case, dx, packing):
     if args.reuse and (case / "log.tfsphSolver").exists() and "End" in (case / "log.tfsphSolver").read_text():
         r = {"solver_wall_s": float("nan"), "particles": 0, "steps": 0}
@@ -115,7 +126,9 @@ def write_markdown(path, args, info, dxs, conv, rows, total_s):
     diff_head = " | ".join(f"{1e3 * a:g}→{1e3 * b:g}" for a, b in zip(dxs, dxs[1:]))
     lines = [f"# Submerged collapse: runout against resolution, t = {args.end_time:g} s", "",
              f"Machine: {info.get('cpu', '?')}; build {info.get('build', '?')}; config {args.config}; "
-             f"{total_s / 60:.1f} min in all. Runouts in mm beyond the start (see the script's docstring).", "",
+             f"{total_s / 60:.1f} min in all; kernel gradient correction of the soil "
+             f"{'on' if args.kernel_gradient_correction else 'off'}. Runouts in mm beyond the start "
+             "(see the script's docstring).", "",
              f"| packing | metric | {dx_head} | differences {diff_head} | observed order |",
              "|---|---|" + "---:|" * len(dxs) + "---:|" * (len(dxs) - 1) + "---:|"]
     for c in conv:
@@ -157,10 +170,12 @@ def main():
     ap.add_argument("--write-interval", type=float, default=0.1, help="[s]")
     ap.add_argument("--config", default="2p", help="threads, p = OMP_WAIT_POLICY=passive")
     ap.add_argument("--reuse", action="store_true", help="measure finished runs again without rerunning them")
+    ap.add_argument("--kernel-gradient-correction", action="store_true",
+                    help="run the soil with phases.soil.kernelGradientCorrection: true")
     ap.add_argument("--out", default=str(HERE / "results" / "submergedCollapseConvergence"))
     args = ap.parse_args()
     t0 = time.time()
-    work = HERE / "runs" / "scc"
+    work = HERE / "runs" / ("scc_kgc" if args.kernel_gradient_correction else "scc")
     args.bindir = work / "bin"
     info = dict(h.machine_info(), build=snapshot_build(Path(args.build), args.bindir))
     dxs = [float(x) for x in args.dx.split(",")]
@@ -171,6 +186,8 @@ def main():
             if not (args.reuse and case.exists()):
                 make_case(case, dx, p, args.end_time)
                 h.set_key(case / "system" / "controlDict", "writeInterval", f"{args.write_interval:g}")
+                if args.kernel_gradient_correction:
+                    correct_kernel_gradient(case)
             rows += run_case(args, case, dx, p)
     conv = convergence(rows, dxs, rows[-1]["t"])
     out = Path(args.out)

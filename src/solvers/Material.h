@@ -76,9 +76,10 @@ public:
     virtual void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) = 0;
 
     /// The phase is the skeleton of a mixture, immersed in a pore fluid of intrinsic density
-    /// `fluidDensity` [kg/m^3]: what stands for its weight at rest (a geostatic start, the stress
+    /// `fluidDensity` [kg/m^3] and bulk modulus `fluidModulus` [Pa] (rho0 c0^2 of a weakly
+    /// compressible water): what stands for its weight at rest (a geostatic start, the stress
     /// extrapolated onto walls) is the submerged weight. Called before any block starts.
-    virtual void immerse(double /*fluidDensity*/) {}
+    virtual void immerse(double /*fluidDensity*/, double /*fluidModulus*/) {}
 
     /// Whether the walls' density evolves by the continuity equation of this phase.
     virtual bool integratesWallDensity() const = 0;

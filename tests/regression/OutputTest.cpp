@@ -167,4 +167,24 @@ TEST(Output, CheckCaseReportsCountsTermsAndCost) {
     EXPECT_FALSE(test::fs::exists(dir + "/VTK")) << "the checker writes no output";
 }
 
+TEST(Output, CheckCaseWarnsWhereThePoreWaterSetsTheConsolidation) {
+    // saturatedColumn2D: E = 10 MPa, nu = 0.3 (m_v = 1 / (K + 4G/3) = 7.43e-8 1/Pa), phi_l = 0.4;
+    // at c0 = 20 m/s the water (phi_l / (rho0 c0^2) = 1e-6 1/Pa) is 13.5 times as compressible:
+    // warned, with the c0 that would do (73.4 m/s); at 80 m/s the ratio is 0.84: silent.
+    auto check = [](const std::string& name, const std::string& c0) {
+        auto dir = test::copyTutorial("saturatedColumn2D", name);
+        test::setKey(dir, "constant/phaseProperties", "phases.water.c0", c0);
+        std::string cmd = std::string(TFSPH_TEST_BIN_DIR) + "/tfsphCheckCase -case " + dir + " > " +
+                          dir + "/check.txt";
+        EXPECT_EQ(std::system(cmd.c_str()), 0);
+        return readAll(dir + "/check.txt");
+    };
+    const std::string soft = check("checkCaseSoftWater", "20");
+    for (const char* s : {"Warning: constant/phaseProperties: the pore water", "13.5 times",
+                          "B = 0.07", "c0 >= 73.4 m/s"})
+        EXPECT_NE(soft.find(s), std::string::npos) << s << "\n" << soft;
+    const std::string stiff = check("checkCaseStiffWater", "80");
+    EXPECT_EQ(stiff.find("the pore water"), std::string::npos) << stiff;
+}
+
 } // namespace

@@ -84,7 +84,8 @@ void TwoFluidMixture<D>::configure(const Dictionary& schemes, const SceneFacts<D
                                      "its solid volume fraction phi_s (elastoPlastic with phi0 "
                                      "in constant/phaseProperties phases.{})",
                                      solidName, solidName));
-    solid.immerse(fluid.referenceDensity());
+    const double c0 = fluid.soundSpeed();
+    solid.immerse(fluid.referenceDensity(), fluid.referenceDensity() * c0 * c0);
 }
 
 // phi_l is integrated at the water (Eq. 24); p' is recomputed at every rate evaluation before

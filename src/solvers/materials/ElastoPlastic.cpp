@@ -1,6 +1,7 @@
 #include "solvers/materials/ElastoPlastic.h"
 
 #include "core/CellList.h"
+#include "core/Log.h"
 #include "core/Registry.h"
 #include "solvers/ParticleChecks.h"
 #include "solvers/PeriodicImage.h"
@@ -29,6 +30,9 @@ namespace {
 constexpr const char* kPlasticStrain = "plasticStrain";
 constexpr const char* kVolumeFraction = "solidFraction"; // phi_s
 constexpr const char* kMeanStress = "meanStress";        // -tr(sigma) / 3
+/// The pore water's compressibility phi_l / Kw over the skeleton's m_v beyond which a mixture
+/// warns (immerse).
+constexpr double kWaterCompressibilityRatio = 1.0;
 
 template <int D> Eigen::Matrix<double, D, D> inPlane(const Tensor3& t) {
     return t.template topLeftCorner<D, D>();
@@ -159,10 +163,26 @@ void ElastoPlastic<D>::start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>&
     geometricNormal_.assign(walls.size(), {});
 }
 
-template <int D> void ElastoPlastic<D>::immerse(double fluidDensity) {
+/// The pore water's compressibility phi_l / Kw against the skeleton's m_v = 1 / (K + 4 G / 3)
+/// sets the undrained response B = m_v / (m_v + phi_l / Kw) and the consolidation coefficient
+/// c_v = k / (gamma_w (m_v + phi_l / Kw)). Past a ratio of 1 the water, not the soil, sets them
+/// (B < 1/2, consolidation more than twice as slow as with real water): a warning says which
+/// c0 would leave the skeleton in charge.
+template <int D> void ElastoPlastic<D>::immerse(double fluidDensity, double fluidModulus) {
     if (!hasVolumeFraction_)
         runError("an immersed soil needs its solid volume fraction: give phi0");
     poreFluidDensity_ = fluidDensity;
+    const double mv = 1.0 / (law_->bulkModulus() + 4.0 / 3.0 * law_->shearModulus());
+    const double ratio = (1.0 - phi0_) / fluidModulus / mv;
+    if (ratio > kWaterCompressibilityRatio)
+        info("Warning: constant/phaseProperties: the pore water (bulk modulus rho0 c0^2 = {:.3g} "
+             "Pa) is {:.3g} times as compressible as the skeleton (m_v = 1 / (K + 4G/3) = {:.3g} "
+             "1/Pa) at phi_l = {:.3g}: the water, not the soil, sets the undrained response (B = "
+             "{:.2f}) and the consolidation coefficient ({:.3g} times real water's); the water's "
+             "c0 >= {:.3g} m/s keeps the ratio below {}",
+             fluidModulus, ratio, mv, 1.0 - phi0_, 1.0 / (1.0 + ratio), 1.0 / (1.0 + ratio),
+             std::sqrt((1.0 - phi0_) / (mv * kWaterCompressibilityRatio * fluidDensity)),
+             kWaterCompressibilityRatio);
 }
 
 template <int D>

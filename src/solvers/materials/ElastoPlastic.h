@@ -68,7 +68,7 @@ public:
     void startBlock(ParticleSet<D>& phase, const Dictionary& block, std::size_t first,
                     std::size_t last) override;
     void start(ParticleSet<D>& phase, std::vector<ParticleSet<D>>& walls) override;
-    void immerse(double fluidDensity) override;
+    void immerse(double fluidDensity, double fluidModulus) override;
     bool integratesWallDensity() const override { return false; }
     void stateChanged(PhaseState<D>& s) override;
     void computeRates(PhaseState<D>& s) override;
