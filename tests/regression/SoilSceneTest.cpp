@@ -3,11 +3,12 @@
 //   the apparent friction angle theta + psi and the critical-state potential (beta = tan(psi) /
 //   6): a loose packing (phi0 0.55 < phiEq 0.58) spreads farther than a dense one (phi0 0.60):
 //   its centre of mass travels farther (measured 0.1278 against 0.1210 m); sheared particles
-//   move towards phiEq (62 % of the loose, 43 % of the dense), the loose ones compacting and
-//   never past phiEq (largest 0.5776), the dense ones dilating and never compacting. About 23 %
-//   of either are opened past both at the flowing surface and front (down to phi 0.39), where
-//   tension cracking at the cone's apex lets the SPH skeleton separate: the closure then gives
-//   them psi < 0 and the apparent friction theta + psi of a loose packing;
+//   move at least a tenth of the way towards phiEq: 50 % of the loose ones compact (never past
+//   phiEq: largest 0.5776), 24 % of the dense ones dilate against 18 % of the same packing
+//   without a closure (the control: psi = 0, its phi_s moved by the flow's stretching and the
+//   kernel's lattice error, docs/validation.md). About 20 % of every run is opened past both
+//   at the flowing surface and front (down to phi 0.39), with or without the closure: tension
+//   cracking at the cone's apex lets the SPH skeleton separate;
 // - the wall slip condition matters: the same collapse on a smooth (free-slip) floor runs out
 //   farther than on a rough (no-slip) one, and on the Coulomb contact farther at delta = 5 deg
 //   than at the soil's own angle (measured 0.5787 against 0.4558 m);
@@ -67,12 +68,17 @@ Outcome run(const std::string& dir, double until) {
     }
     if (!soil.scalars().count("solidFraction")) return o;
     const double phi0 = c.phaseProperties().sub("phases").sub("soil").get<double>("phi0");
+    // Moved towards phiEq: at least a tenth of the way from phi0 (beyond the elastic compression
+    // under the pile, about 1e-4), and not past it.
     const double lo = std::min(phi0, 0.58), hi = std::max(phi0, 0.58);
+    const double progress = 0.1 * (hi - lo);
     const auto& phi = soil.scalar("solidFraction");
     for (std::size_t i = 0; i < soil.size(); ++i) {
         o.phiMin = std::min(o.phiMin, phi[i]);
         o.phiMax = std::max(o.phiMax, phi[i]);
-        if (phi[i] > lo + 1e-4 && phi[i] < hi - 1e-4) o.towardsShare += share;
+        const double moved = phi0 < 0.58 ? phi[i] - phi0 : phi0 - phi[i];
+        if (moved >= progress && phi[i] >= lo - 1e-12 && phi[i] <= hi + 1e-12)
+            o.towardsShare += share;
         if (phi[i] < lo - 0.01) o.openedShare += share;
     }
     return o;
@@ -82,7 +88,13 @@ TEST(SoilScene, LooseSoilRunsOutFartherThanDense) {
     auto loose = collapse("dilatancyLoose"), dense = collapse("dilatancyDense");
     withDilatancy(loose, 0.55);
     withDilatancy(dense, 0.60);
-    const auto l = run(loose, 0.4), d = run(dense, 0.4);
+    // The control: the dense packing without a closure (psi = 0: isochoric plastic flow), whose
+    // phi_s moves by elasticity and the kernel's lattice error alone.
+    auto control = collapse("dilatancyNoneDense");
+    test::setKey(control, "constant/phaseProperties", "phases.soil.phi0", "0.6");
+    const auto l = run(loose, 0.4), d = run(dense, 0.4), c = run(control, 0.4);
+    std::printf("without a closure (dense): moved towards phiEq %.3f, opened %.3f\n",
+                c.towardsShare, c.openedShare);
     std::printf("centre of mass: loose %.4f m, dense %.4f m; phi loose [%.4f, %.4f], dense [%.4f, "
                 "%.4f]; moved towards phiEq: loose %.3f, dense %.3f; opened past both: loose "
                 "%.3f, dense %.3f\n",
@@ -93,7 +105,7 @@ TEST(SoilScene, LooseSoilRunsOutFartherThanDense) {
     // compression under the pile); the dense one dilates towards it and does not compact.
     EXPECT_GT(l.towardsShare, 0.3);
     EXPECT_LE(l.phiMax, 0.5805);
-    EXPECT_GT(d.towardsShare, 0.2);
+    EXPECT_GT(d.towardsShare, c.towardsShare + 0.03) << "the closure must dilate the dense soil";
     EXPECT_LE(d.phiMax, 0.601);
     EXPECT_LT(l.psiMin, 0.0);
     EXPECT_GT(d.psiMax, 0.0);

@@ -428,6 +428,11 @@ TEST(CriticalState, ClosureNeedsAStableDilatingLaw) {
         "{type: DruckerPragerAssociated, E: 1.0e6, nu: 0.3, frictionAngle: 20}", 0.55, 4.09);
     EXPECT_NE(associated.find("DruckerPragerNonAssociated"), std::string::npos) << associated;
     EXPECT_NE(associated.find("type"), std::string::npos) << associated;
+    const std::string removed = message("{type: DruckerPragerNonAssociated, E: 1.0e6, nu: 0.3, "
+                                        "frictionAngle: 20, potentialFromClosure: false}",
+                                        0.55, 4.09);
+    EXPECT_NE(removed.find("potentialFromClosure"), std::string::npos) << removed;
+    EXPECT_NE(removed.find("plasticPotential"), std::string::npos) << removed;
     const std::string soft = message(
         "{type: DruckerPragerNonAssociated, E: 1.0e6, nu: 0.49, frictionAngle: 40}", 0.40, 1.0);
     EXPECT_NE(soft.find("modulus"), std::string::npos) << soft;

@@ -22,8 +22,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/LU>
-
 #include "TestSupport.h"
 
 #include <cmath>

@@ -15,6 +15,6 @@ double PailhaPouliquenDilatancy::angle(double phi) const {
 }
 
 TFSPH_REGISTER(Dilatancy, PailhaPouliquenDilatancy, "PailhaPouliquen",
-               "critical-state dilatancy, Pailha & Pouliquen (2009), Eqs. 7-8")
+               "critical-state dilatancy angle, Pailha & Pouliquen (2009), Eq. 8 (Eq. 7 by the potential)")
 
 } // namespace tfsph

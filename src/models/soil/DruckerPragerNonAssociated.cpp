@@ -12,7 +12,13 @@ DruckerPragerNonAssociated::DruckerPragerNonAssociated(const Dictionary& dict)
                  M_PI / 180.0),
       seedPaperEq16_(dict.get<std::string>("plasticPotential",
                                            allowed::oneOf({"criticalState", "seedPaperEq16"})) ==
-                     "seedPaperEq16") {}
+                     "seedPaperEq16") {
+    if (dict.has("potentialFromClosure"))
+        dict.fail("potentialFromClosure",
+                  "removed: the closure's psi is always in the potential (otherwise phi_s would "
+                  "not move towards phi_eq); plasticPotential selects its slope: criticalState "
+                  "(tan(psi) / 6, Eq. 7) or seedPaperEq16 (3 sin psi)");
+}
 
 double DruckerPragerNonAssociated::potentialSlope(double psi) const {
     const double angle = dilatancy_ + psi;

@@ -321,7 +321,14 @@ template <int D> void TwoFluidMixture<D>::beforeStep(CoupledState<D>& s, long st
     evolvedFraction_.assign(phi.begin(), phi.end());
     updateLiquidFraction(s);
     auto& rho = s.fluid.scalar("density");
-    for (std::size_t a = 0; a < rho.size(); ++a) rho[a] *= phi[a] / evolvedFraction_[a];
+    for (std::size_t a = 0; a < rho.size(); ++a) {
+        if (phi[a] <= 0.0 || evolvedFraction_[a] <= 0.0)
+            runError("step {}: the soil leaves no room for water particle id {} of set '{}' at "
+                     "({}) (phi_l = {:.3g} by Eq. 24, {:.3g} by Eq. 23)",
+                     step, s.fluid.id()[a], s.fluid.name(), fmt::join(s.fluid.position()[a], " "),
+                     evolvedFraction_[a], phi[a]);
+        rho[a] *= phi[a] / evolvedFraction_[a];
+    }
 }
 
 template <int D> void TwoFluidMixture<D>::stateChanged(CoupledState<D>& s) {

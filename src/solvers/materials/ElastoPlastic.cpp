@@ -681,7 +681,7 @@ template <int D> void ElastoPlastic<D>::stateChanged(PhaseState<D>& s) {
     double* phi = hasVolumeFraction_ ? s.set.scalar(kVolumeFraction).data() : nullptr;
     // The grains keep their volume m / rho~_s (rho~_s = rho0 / phi0), so phi_s = rho / rho~_s:
     // bit for bit the fraction the mixture's Eq. 23 and pore pressure see (TwoFluidMixture.h).
-    const double grainDensity = rho0_ / phi0_;
+    const double grainDensity = phi ? rho0_ / phi0_ : 0.0;
     const auto n = static_cast<std::ptrdiff_t>(s.set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {

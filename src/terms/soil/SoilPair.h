@@ -74,11 +74,12 @@ template <int D> struct SoilPairGeometry {
 };
 
 /// The geometry of the soil's loops (GatherLoop.h), in the same operations and order for soil
-/// and wall neighbours.
+/// and wall neighbours. Always inlined: the loop that fuses the soil's terms is large enough for
+/// the compiler to outline it otherwise (measured: the soil loop twice as slow).
 template <int D, bool PER> struct SoilGeometry {
     template <class N>
-    static SoilPairGeometry<D> of(const SoilParticle<D>& i, const N& n, std::uint32_t j,
-                                  const SoilConstants<D, PER>& k) {
+    [[gnu::always_inline]] static SoilPairGeometry<D>
+    of(const SoilParticle<D>& i, const N& n, std::uint32_t j, const SoilConstants<D, PER>& k) {
         SoilPairGeometry<D> p;
         const Vec<D>&xj = n.x[j], &vj = n.v[j];
         p.r2 = 0.0;
