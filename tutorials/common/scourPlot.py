@@ -97,7 +97,10 @@ def crater_checks(scour, dx, axis, coordinate="x"):
     ]
 
 
-def budget_check(scour, tolerance=0.02):
+BUDGET_TOLERANCE = 0.02  # kBudgetTolerance of src/io/ScourProfile.h (the app warns past it)
+
+
+def budget_check(scour, tolerance=BUDGET_TOLERANCE):
     """The erosion budget at the last write time closes within `tolerance` of the initial bed's
     volume (tfsphScourProfile's kBudgetTolerance), with the depth at the axis as measured and by
     erosion alone: (label, passed, value)."""

@@ -178,9 +178,9 @@ template <int D> void ElastoPlastic<D>::immerse(double fluidDensity, double flui
         info("Warning: constant/phaseProperties: the pore water (bulk modulus rho0 c0^2 = {:.3g} "
              "Pa) is {:.3g} times as compressible as the skeleton (m_v = 1 / (K + 4G/3) = {:.3g} "
              "1/Pa) at phi_l = {:.3g}: the water, not the soil, sets the undrained response (B = "
-             "{:.2f}) and the consolidation coefficient ({:.3g} times real water's); the water's "
+             "{:.2f}) and the consolidation coefficient (B times real water's); the water's "
              "c0 >= {:.3g} m/s keeps the ratio below {}",
-             fluidModulus, ratio, mv, 1.0 - phi0_, 1.0 / (1.0 + ratio), 1.0 / (1.0 + ratio),
+             fluidModulus, ratio, mv, 1.0 - phi0_, 1.0 / (1.0 + ratio),
              std::sqrt((1.0 - phi0_) / (mv * kWaterCompressibilityRatio * fluidDensity)),
              kWaterCompressibilityRatio);
 }
