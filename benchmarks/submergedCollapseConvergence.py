@@ -3,6 +3,7 @@
 
     benchmarks/submergedCollapseConvergence.py [--dx 0.01,0.005,0.0025] [--end-time 0.6]
         [--write-interval 0.1] [--config 2p] [--reuse] [--kernel-gradient-correction]
+        [--packings loose,dense] [--edit 'FILE|PATTERN|VALUE' ...] [--tag NAME]
         [--out benchmarks/results/submergedCollapseConvergence]
 
 Copies tutorials/submergedCollapse2D loose (phi_s0 = 0.55) and dense (0.60) at each spacing, as
@@ -20,6 +21,11 @@ phases.soil.kernelGradientCorrection of system/sphSchemes set to true). At every
 For each metric and packing at END_TIME the table gives the values per dx, the differences of
 successive spacings and the observed order log2(|d1| / |d2|) where both differences are above
 round-off. Writes <out>.csv (every write time and run), <out>.md and <out>.png.
+
+--edit changes every copied case before it runs (a variant of the tutorial, to find what sets the
+runout's dependence on dx): FILE is relative to the case, PATTERN a regular expression that must
+match once in it, VALUE its replacement; repeatable. --tag names the variant's run folder
+(benchmarks/runs/scc_<tag>).
 """
 import argparse
 import csv
@@ -110,7 +116,7 @@ def run_case(args, case, dx, packing):
 def convergence(rows, dxs, end):
     """Per metric and packing at t = end: values by dx (coarse first), differences, order."""
     out = []
-    for packing in PACKINGS:
+    for packing in sorted({r["packing"] for r in rows}, key=list(PACKINGS).index):
         for k in METRICS:
             v = [next(r[f"{k}_m"] for r in rows if r["dx"] == dx and r["packing"] == packing
                       and abs(r["t"] - end) < 1e-9) for dx in dxs]
@@ -127,7 +133,8 @@ def write_markdown(path, args, info, dxs, conv, rows, total_s):
     lines = [f"# Submerged collapse: runout against resolution, t = {args.end_time:g} s", "",
              f"Machine: {info.get('cpu', '?')}; build {info.get('build', '?')}; config {args.config}; "
              f"{total_s / 60:.1f} min in all; kernel gradient correction of the soil "
-             f"{'on' if args.kernel_gradient_correction else 'off'}. Runouts in mm beyond the start "
+             f"{'on' if args.kernel_gradient_correction else 'off'}; edits: "
+             f"{'; '.join(f'`{e}`' for e in args.edit) or 'none'}. Runouts in mm beyond the start "
              "(see the script's docstring).", "",
              f"| packing | metric | {dx_head} | differences {diff_head} | observed order |",
              "|---|---|" + "---:|" * len(dxs) + "---:|" * (len(dxs) - 1) + "---:|"]
@@ -138,17 +145,19 @@ def write_markdown(path, args, info, dxs, conv, rows, total_s):
         lines.append(f"| {c['packing']} | {c['metric']} | {vals} | {diffs} | {order} |")
     lines += ["", "| dx [mm] | packing | particles | steps | solver wall [s] |", "|---:|---|---:|---:|---:|"]
     for dx in dxs:
-        for p in PACKINGS:
+        for p in args.packings:
             r = next(r for r in rows if r["dx"] == dx and r["packing"] == p)
             lines.append(f"| {1e3 * dx:g} | {p} | {r['particles']} | {r['steps']} | {r['solver_wall_s']:.1f} |")
     path.write_text("\n".join(lines) + "\n")
 
 
-def plot(path, dxs, rows):
+def plot(path, args, dxs, rows):
     fig, axes = plt.subplots(1, len(METRICS), figsize=(4.2 * len(METRICS), 3.8))
     for ax, k in zip(axes, METRICS):
         for dx, colour in zip(dxs, ("tab:red", "tab:orange", "tab:blue", "tab:green")):
             for p, style in zip(PACKINGS, ("-", "--")):
+                if p not in args.packings:
+                    continue
                 sel = [r for r in rows if r["dx"] == dx and r["packing"] == p]
                 ax.plot([0] + [r["t"] for r in sel], [0] + [1e3 * r[f"{k}_m"] for r in sel], style, color=colour,
                         marker="o", ms=3, label=f"{p}, dx {1e3 * dx:g} mm")
@@ -172,29 +181,42 @@ def main():
     ap.add_argument("--reuse", action="store_true", help="measure finished runs again without rerunning them")
     ap.add_argument("--kernel-gradient-correction", action="store_true",
                     help="run the soil with phases.soil.kernelGradientCorrection: true")
+    ap.add_argument("--packings", default=",".join(PACKINGS), help="comma-separated, of " + ", ".join(PACKINGS))
+    ap.add_argument("--edit", action="append", default=[], metavar="FILE|PATTERN|VALUE",
+                    help="a regular-expression edit of every copied case (repeatable)")
+    ap.add_argument("--tag", default="", help="the variant's name: runs in benchmarks/runs/scc_<tag>")
     ap.add_argument("--out", default=str(HERE / "results" / "submergedCollapseConvergence"))
     args = ap.parse_args()
+    args.packings = args.packings.split(",")
+    if any(p not in PACKINGS for p in args.packings):
+        sys.exit(f"--packings: {args.packings}; allowed: {', '.join(PACKINGS)}")
+    edits = [e.split("|", 2) for e in args.edit]
+    if any(len(e) != 3 for e in edits):
+        sys.exit("--edit: expected 'FILE|PATTERN|VALUE'")
     t0 = time.time()
-    work = HERE / "runs" / ("scc_kgc" if args.kernel_gradient_correction else "scc")
+    tag = args.tag or ("kgc" if args.kernel_gradient_correction else "")
+    work = HERE / "runs" / ("scc_" + tag if tag else "scc")
     args.bindir = work / "bin"
     info = dict(h.machine_info(), build=snapshot_build(Path(args.build), args.bindir))
     dxs = [float(x) for x in args.dx.split(",")]
     rows = []
     for dx in dxs:
-        for p in PACKINGS:
+        for p in args.packings:
             case = work / f"dx{dx:g}_{p}"
             if not (args.reuse and case.exists()):
                 make_case(case, dx, p, args.end_time)
                 h.set_key(case / "system" / "controlDict", "writeInterval", f"{args.write_interval:g}")
                 if args.kernel_gradient_correction:
                     correct_kernel_gradient(case)
+                for file, pattern, value in edits:
+                    h.substitute(case / file, pattern, value)
             rows += run_case(args, case, dx, p)
     conv = convergence(rows, dxs, rows[-1]["t"])
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     h.write_csv(out.with_name(out.name + ".csv"), rows)
     write_markdown(out.with_name(out.name + ".md"), args, info, dxs, conv, rows, time.time() - t0)
-    plot(out.with_name(out.name + ".png"), dxs, rows)
+    plot(out.with_name(out.name + ".png"), args, dxs, rows)
     print(out.with_name(out.name + ".md").read_text())
     return 0
 

@@ -22,4 +22,5 @@ interactionTypes:                      # the defaults of an interaction's scheme
   twoFluidMixture:
     volumeFractionReinitialisation: 40 # [steps] phi_l by Eq. 23 every N steps (Eq. 24 between); 0 = never
     dragNumber: 1.0                    # [-] dt <= dragNumber / drag relaxation rate, in (0, 10); explicit drag is stable below 2
+    dragSlip: interpolated             # interpolated | pairwise: the drag (Eq. 4) on half the two particles' slips against the other phase interpolated at each (no spurious mixture viscosity), or on each pair's v_a - v_i as the paper's code (a viscosity C_d sigma^2 of the mixture, sigma^2 = 5/18 h^2)
     volumeFraction: normalised         # normalised | sum: Eq. 23 over the soil's kernel sum inside the mixture (no lattice error), or the paper's sum

@@ -38,6 +38,8 @@ template <int D> struct SceneFacts {
 template <int D> struct ImageSource {
     const ParticleSet<D>* set;
     std::size_t list;
+    /// The map's R: an image's vector is R times its parent's (a field the set does not hold).
+    Eigen::Matrix<double, D, D> rotation = Eigen::Matrix<double, D, D>::Identity();
 };
 
 /// One phase and what its sums run against, for one stage of one step.

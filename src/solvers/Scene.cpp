@@ -82,7 +82,7 @@ template <int D> std::vector<ImageSource<D>> Scene<D>::imagesOf(std::size_t k) c
     std::vector<ImageSource<D>> out;
     for (std::size_t m = 0; m < images_.size(); ++m)
         if (images_[m].phase == k)
-            out.push_back({&images_[m].set, phases_.size() + walls_.size() + m});
+            out.push_back({&images_[m].set, phases_.size() + walls_.size() + m, images_[m].map.R});
     return out;
 }
 

@@ -23,6 +23,8 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
 using namespace tfsph;
 
@@ -53,16 +55,18 @@ struct Agreement {
     std::size_t matched = 0;
 };
 
-/// Phase `k` of the whole and the half scene of test::symmetricColumn(`phase`).
-/// `porePressure`: the mixture's form (relative when empty).
+/// A key of a case dictionary that a comparison sets in both scenes.
+struct CaseKey {
+    std::string file, key, value;
+};
+
+/// Phase `k` of the whole and the half scene of test::symmetricColumn(`phase`), with `keys` set.
 Agreement compare(const std::string& phase, int steps, const std::string& mirror, std::size_t k = 0,
-                  const std::string& porePressure = "") {
+                  const std::vector<CaseKey>& keys = {}) {
     const std::string wholeDir = test::symmetricColumn("mirrorWhole" + phase, phase, false);
     const std::string halfDir = test::symmetricColumn("mirrorHalf" + phase, phase, true, mirror);
-    if (!porePressure.empty())
-        for (const auto& dir : {wholeDir, halfDir})
-            test::setKey(dir, "constant/phaseProperties", "interactions.mixture.porePressure",
-                         porePressure);
+    for (const auto& dir : {wholeDir, halfDir})
+        for (const CaseKey& c : keys) test::setKey(dir, c.file, c.key, c.value);
     const auto whole = run(wholeDir, steps, k);
     const auto half = run(halfDir, steps, k);
     Agreement a;
@@ -183,7 +187,19 @@ TEST(Mirror, HalfSubmergedWaterFollowsTheWholeOne) {
 
 TEST(Mirror, HalfSubmergedCollapseFollowsTheWholeOneInTheExchangeForm) {
     // The exchange form reads the water's pressure gradient and N_a at the water's images.
-    const Agreement a = compare("mixture", 100, kMirror, 1, "exchange");
+    const Agreement a =
+        compare("mixture", 100, kMirror, 1,
+                {{"constant/phaseProperties", "interactions.mixture.porePressure", "exchange"}});
+    EXPECT_LT(a.largest, a.asymmetry + 1e-12);
+}
+
+TEST(Mirror, HalfSubmergedCollapseFollowsTheWholeOneOnThePairwiseSlip) {
+    // The default reads each image's interpolated slip, R times its parent's (the tests above);
+    // the paper's pairwise slip reads the images' velocities alone.
+    const Agreement a =
+        compare("mixture", 100, kMirror, 1,
+                {{"system/sphSchemes", "interactions.mixture.dragSlip", "pairwise"}});
+    EXPECT_EQ(a.matched, 80u);
     EXPECT_LT(a.largest, a.asymmetry + 1e-12);
 }
 

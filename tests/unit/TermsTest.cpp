@@ -14,6 +14,7 @@
 #include "models/kernels/Kernel.h"
 #include "models/kernels/KernelTable.h"
 #include "terms/mixture/DarcyDrag.h"
+#include "terms/mixture/DragSlipInterpolation.h"
 #include "terms/mixture/PressureExchange.h"
 #include "terms/mixture/SoilVolumeRate.h"
 #include "terms/mixture/SoilVolumeSummation.h"
@@ -258,10 +259,10 @@ TEST(Terms, MixturePairForcesAreEachOthersReactionBitForBit) {
     const double mw = 0.4 * 1000 * kDx * kDx, rw = 400.0, ms = 0.6 * 2650 * kDx * kDx, rs = 1590.0,
                  cd = 1.7e6, phiS = 0.6, pw = 1500.0;
     const double normaliser = 1.0 / 1.0031;
-    const MixtureWaterSource<2> water{&xw, &vw, &mw, &rw, &pw, &cd, &gradP, &normaliser};
-    const MixtureSoilSource<2> soil{&xs, &vs, &ms, &rs, &phiS, nullptr, nullptr};
-    const MixtureWater<2> a{xw, vw, mw / rw, pw, cd, gradP, normaliser};
-    const MixtureSoil<2> i{xs, vs, ms / rs, 0.0, phiS};
+    const MixtureWaterSource<2> water{&xw, &vw, &mw, &rw, &pw, &cd, &gradP, &normaliser, nullptr};
+    const MixtureSoilSource<2> soil{&xs, &vs, &ms, &rs, &phiS, nullptr, nullptr, nullptr};
+    const MixtureWater<2> a{xw, vw, mw / rw, pw, cd, gradP, normaliser, Vec<2>::Zero()};
+    const MixtureSoil<2> i{xs, vs, ms / rs, 0.0, phiS, Vec<2>::Zero()};
     const std::uint32_t j0 = 0;
     using Both = TermList<term::DarcyDrag, term::PressureExchange>;
     MixtureSums<2> onWater, onSoil;
@@ -269,6 +270,21 @@ TEST(Terms, MixturePairForcesAreEachOthersReactionBitForBit) {
     mixtureNeighbours<2, false, Both>(i, water, &j0, 1, k, onSoil);
     ASSERT_NE(onSoil.force[0], 0.0);
     for (int d = 0; d < 2; ++d) EXPECT_EQ(onWater.force[d], -onSoil.force[d]) << d;
+    // The same on the interpolated slip (dragSlip: each particle's own slip).
+    const Vec<2> slipW(0.21, -0.07), slipS(0.33, 0.12);
+    MixtureWaterSource<2> waterSlip = water;
+    MixtureSoilSource<2> soilSlip = soil;
+    waterSlip.slip = &slipW;
+    soilSlip.slip = &slipS;
+    MixtureWater<2> aSlip = a;
+    MixtureSoil<2> iSlip = i;
+    aSlip.slip = slipW;
+    iSlip.slip = slipS;
+    MixtureSums<2> onWaterSlip, onSoilSlip;
+    mixtureNeighbours<2, false, Both>(aSlip, soilSlip, &j0, 1, k, onWaterSlip);
+    mixtureNeighbours<2, false, Both>(iSlip, waterSlip, &j0, 1, k, onSoilSlip);
+    ASSERT_NE(onSoilSlip.force[0], onSoil.force[0]);
+    for (int d = 0; d < 2; ++d) EXPECT_EQ(onWaterSlip.force[d], -onSoilSlip.force[d]) << d;
 }
 
 TEST(Terms, AWallBesideClearWaterIsNoPorousBed) {
@@ -281,10 +297,10 @@ TEST(Terms, AWallBesideClearWaterIsNoPorousBed) {
     const MixtureConstants<2, false> k{&t, PeriodicImage<2, false>(Grid<2>{})};
     const Vec<2> xw(0.0031, -0.0047), xs(0.0, 0.0), vw(0.3, -0.1), vs(0.0, 0.0);
     const double mw = 1000 * kDx * kDx, rw = 1000.0, cd = 9.81e6, phiS = 0.0;
-    const MixtureWater<2> a{xw, vw, mw / rw, 0.0, cd, Vec<2>::Zero(), 1.0};
+    const MixtureWater<2> a{xw, vw, mw / rw, 0.0, cd, Vec<2>::Zero(), 1.0, Vec<2>::Zero()};
     const std::uint32_t j0 = 0;
     auto drag = [&](const double* share) {
-        const MixtureSoilSource<2> wall{&xs, &vs, &mw, &rw, &phiS, nullptr, share};
+        const MixtureSoilSource<2> wall{&xs, &vs, &mw, &rw, &phiS, nullptr, share, nullptr};
         MixtureSums<2> out;
         mixtureNeighbours<2, false, TermList<term::DarcyDrag>>(a, wall, &j0, 1, k, out);
         return out.force[0];
@@ -321,8 +337,8 @@ struct MixtureLattice {
                                term::SoilVolumeSummation, term::SoilVolumeRate>;
         const MixtureConstants<2, false> k{&t, PeriodicImage<2, false>(Grid<2>{})};
         const MixtureSoilSource<2> n{x.data(),   v.data(),       m.data(), rho.data(),
-                                     phi.data(), rhoRate.data(), nullptr};
-        const MixtureWater<2> a{at, velocity, 0.0, 0.0, 0.0, Vec<2>::Zero(), 1.0};
+                                     phi.data(), rhoRate.data(), nullptr,  nullptr};
+        const MixtureWater<2> a{at, velocity, 0.0, 0.0, 0.0, Vec<2>::Zero(), 1.0, Vec<2>::Zero()};
         std::vector<std::uint32_t> js(x.size());
         for (std::uint32_t j = 0; j < js.size(); ++j) js[j] = j;
         MixtureSums<2> out;
@@ -348,6 +364,181 @@ KernelTable defaultKernel() {
 }
 
 } // namespace
+
+namespace {
+
+/// Soil on the lattice (a, b) dx and water on (a + 1/2, b + 1/2) dx, a, b < 25, moving with
+/// the velocity fields vSoil and vWater; the drag (term::DarcyDrag) on every particle of row
+/// kRow, with the slip pairwise or interpolated (each particle's slip by DragSlipInterpolation
+/// over the whole other lattice).
+struct DragLattices {
+    static constexpr int kN = 25, kRow = 12;
+    static constexpr double kCd = 2.0e6; // C_d of k = 1e-3 m/s at phi_l = 0.45 [kg/(m^3 s)]
+    std::vector<Vec<2>> xs, vs, xw, vw, slipSoil, slipWater;
+    std::vector<double> ms, rs, phi, mw, rw, cd;
+    /// `jitter`: each particle moved by up to that many dx in x and y (uniform, seeded).
+    template <class FS, class FW> DragLattices(FS vSoil, FW vWater, double jitter = 0.0) {
+        std::mt19937 random(11);
+        std::uniform_real_distribution<double> u(-jitter * kDx, jitter * kDx);
+        for (int b = 0; b < kN; ++b)
+            for (int a = 0; a < kN; ++a) {
+                xs.push_back(Vec<2>(a * kDx + u(random), b * kDx + u(random)));
+                xw.push_back(Vec<2>((a + 0.5) * kDx + u(random), (b + 0.5) * kDx + u(random)));
+                vs.push_back(vSoil(xs.back()));
+                vw.push_back(vWater(xw.back()));
+                ms.push_back(0.6 * 2650.0 * kDx * kDx);
+                rs.push_back(0.6 * 2650.0);
+                phi.push_back(0.6);
+                mw.push_back(0.4 * 1000.0 * kDx * kDx);
+                rw.push_back(400.0);
+                cd.push_back(kCd);
+            }
+    }
+    MixtureWaterSource<2> water(bool interpolated) const {
+        return {xw.data(), vw.data(), mw.data(),
+                rw.data(), nullptr,   cd.data(),
+                nullptr,   nullptr,   interpolated ? slipWater.data() : nullptr};
+    }
+    MixtureSoilSource<2> soil(bool interpolated) const {
+        return {xs.data(),  vs.data(), ms.data(), rs.data(),
+                phi.data(), nullptr,   nullptr,   interpolated ? slipSoil.data() : nullptr};
+    }
+    MixtureSoil<2> soilParticle(std::size_t i) const {
+        return {xs[i], vs[i], ms[i] / rs[i], 0.0, phi[i], slipSoil[i]};
+    }
+    MixtureWater<2> waterParticle(std::size_t a) const {
+        return {xw[a], vw[a], mw[a] / rw[a], 0.0, cd[a], Vec<2>::Zero(), 1.0, slipWater[a]};
+    }
+    static std::vector<std::uint32_t> all() {
+        std::vector<std::uint32_t> js(kN * kN);
+        for (std::uint32_t j = 0; j < js.size(); ++j) js[j] = j;
+        return js;
+    }
+    template <class Terms, class P, class N>
+    static MixtureSums<2> sums(const P& p, const N& n, const KernelTable& t) {
+        const MixtureConstants<2, false> k{&t, PeriodicImage<2, false>(Grid<2>{})};
+        const auto js = all();
+        MixtureSums<2> out;
+        mixtureNeighbours<2, false, Terms>(p, n, js.data(), js.size(), k, out);
+        return out;
+    }
+    static Vec<2> against(const MixtureSums<2>& s, const Vec<2>& v) {
+        return term::DragSlipInterpolation::atParticle<2>(s) - v;
+    }
+    /// Every particle's slip, as TwoFluidMixture computes it.
+    void interpolateSlips(const KernelTable& t) {
+        slipSoil.assign(xs.size(), Vec<2>::Zero());
+        slipWater.assign(xw.size(), Vec<2>::Zero());
+        using S = TermList<term::DragSlipInterpolation>;
+        for (std::size_t i = 0; i < xs.size(); ++i)
+            slipSoil[i] = against(sums<S>(soilParticle(i), water(false), t), vs[i]);
+        for (std::size_t a = 0; a < xw.size(); ++a)
+            slipWater[a] = -against(sums<S>(waterParticle(a), soil(false), t), vw[a]);
+    }
+    /// The drag on the soil and on the water particles of row kRow.
+    std::pair<std::vector<Vec<2>>, std::vector<Vec<2>>> rowForces(const KernelTable& t,
+                                                                  bool interpolated) const {
+        std::vector<Vec<2>> onSoil, onWater;
+        for (int a = 0; a < kN; ++a) {
+            const auto i = static_cast<std::size_t>(kRow * kN + a);
+            const auto fs =
+                sums<TermList<term::DarcyDrag>>(soilParticle(i), water(interpolated), t);
+            const auto fw =
+                sums<TermList<term::DarcyDrag>>(waterParticle(i), soil(interpolated), t);
+            onSoil.push_back(Vec<2>(fs.force[0], fs.force[1]));
+            onWater.push_back(Vec<2>(fw.force[0], fw.force[1]));
+        }
+        return {onSoil, onWater};
+    }
+};
+
+} // namespace
+
+TEST(Terms, TheDragsInterpolatedSlipIsNoMixtureViscosity) {
+    // Both phases move together with v = (c y^2, 0): no slip, so Darcy's drag (Eq. 4) must
+    // exert no force on the mixture. On each pair's v_a - v_i (the paper's code) it moves
+    // momentum across the kernel: the net force per area is C_d sigma^2 lap v, sigma^2 =
+    // 5/18 h^2 the Wendland C2 kernel's second moment per direction (reference, within 3 %:
+    // the lattices' sums), a viscosity C_d sigma^2 = 125 Pa s at dx = 10 mm. On the two
+    // particles' interpolated slips the net force is below 1e-3 of that, and so is the force on
+    // each particle. Per cell (one soil, one water particle) of row 12, columns 5-19 (kernels
+    // inside the lattices).
+    const KernelTable t = defaultKernel();
+    const double c = 10.0; // [1/(m s)]
+    auto field = [&](const Vec<2>& x) { return Vec<2>(c * x[1] * x[1], 0.0); };
+    DragLattices l(field, field);
+    l.interpolateSlips(t);
+    const auto [soilPair, waterPair] = l.rowForces(t, false);
+    const auto [soil, water] = l.rowForces(t, true);
+    const double h = 1.5 * kDx, sigma2 = 5.0 / 18.0 * h * h, area = kDx * kDx;
+    const double reference = DragLattices::kCd * sigma2 * 2.0 * c; // [N/m^3]
+    for (int a = 5; a < DragLattices::kN - 5; ++a) {
+        EXPECT_NEAR((soilPair[a][0] + waterPair[a][0]) / area, reference, 0.03 * reference) << a;
+        EXPECT_LT((soil[a] + water[a]).norm() / area, 1e-3 * reference) << a;
+        EXPECT_LT(soil[a].norm() / area, 1e-3 * reference) << a;
+        EXPECT_LT(water[a].norm() / area, 1e-3 * reference) << a;
+    }
+}
+
+TEST(Terms, TheDragsInterpolatedSlipIsNoneInAShearOfDisorderedParticles) {
+    // Both phases sheared together, v = (g y, 0), on lattices jittered by up to 0.25 dx: the
+    // linear fit at each particle is exact, so no particle feels a drag (below 1e-9 of
+    // C_d V g dx, round-off). The pairwise slip drags each (a mean of 4e-2 of it and more,
+    // reference: measured 0.1): on disordered particles its momentum exchange across the
+    // kernel does not cancel even for a linear field.
+    const KernelTable t = defaultKernel();
+    const double g = 10.0; // [1/s]
+    auto field = [&](const Vec<2>& x) { return Vec<2>(g * x[1], 0.0); };
+    DragLattices l(field, field, 0.25);
+    l.interpolateSlips(t);
+    const auto [soilPair, waterPair] = l.rowForces(t, false);
+    const auto [soil, water] = l.rowForces(t, true);
+    const double scale = DragLattices::kCd * kDx * kDx * g * kDx; // [N]
+    double pairwise = 0.0;
+    for (int a = 5; a < DragLattices::kN - 5; ++a) {
+        EXPECT_LT(soil[a].norm(), 1e-9 * scale) << a;
+        EXPECT_LT(water[a].norm(), 1e-9 * scale) << a;
+        pairwise += (soilPair[a].norm() + waterPair[a].norm()) / (2 * (DragLattices::kN - 10));
+    }
+    EXPECT_GT(pairwise, 4e-2 * scale);
+}
+
+TEST(Terms, TheDragsInterpolatedSlipIsDarcysInUniformSeepage) {
+    // Water seeping through still soil at a uniform 1 mm/s: on either slip the soil's drag is
+    // C_d V (v_l - v_s) (reference; the kernel's lattice sum within 1 %), the water's its
+    // opposite; interpolated and pairwise agree to 1e-9 of it.
+    const KernelTable t = defaultKernel();
+    DragLattices l([](const Vec<2>&) { return Vec<2>::Zero(); },
+                   [](const Vec<2>&) { return Vec<2>(0.0, 1e-3); });
+    l.interpolateSlips(t);
+    const auto [soilPair, waterPair] = l.rowForces(t, false);
+    const auto [soil, water] = l.rowForces(t, true);
+    const double darcy = DragLattices::kCd * kDx * kDx * 1e-3; // [N]
+    for (int a = 5; a < DragLattices::kN - 5; ++a) {
+        EXPECT_NEAR(soil[a][1], darcy, 0.01 * darcy) << a;
+        EXPECT_NEAR(water[a][1], -darcy, 0.01 * darcy) << a;
+        EXPECT_NEAR(soil[a][1], soilPair[a][1], 1e-9 * darcy) << a;
+        EXPECT_NEAR(water[a][1], waterPair[a][1], 1e-9 * darcy) << a;
+    }
+}
+
+TEST(Terms, TheDragsInterpolatedSlipDampsEachParticlesOwnMotion) {
+    // One water particle moving at 1 mm/s through still soil and still water: the pairwise
+    // drag on it is C_d V v (reference, 1 %); on the interpolated slips at least half of that
+    // (its own slip s_a is all of its motion; each soil neighbour's s_i sees it by its weight,
+    // 0.06 more in all) and below 0.6: the particle's own motion stays damped.
+    const KernelTable t = defaultKernel();
+    DragLattices l([](const Vec<2>&) { return Vec<2>::Zero(); },
+                   [](const Vec<2>&) { return Vec<2>::Zero(); });
+    const auto centre = static_cast<std::size_t>(DragLattices::kRow * DragLattices::kN + 12);
+    l.vw[centre] = Vec<2>(1e-3, 0.0);
+    l.interpolateSlips(t);
+    const double full = DragLattices::kCd * kDx * kDx * 1e-3; // [N]
+    const auto pair = l.rowForces(t, false).second[12], own = l.rowForces(t, true).second[12];
+    EXPECT_NEAR(pair[0], -full, 0.01 * full);
+    EXPECT_LE(own[0], -0.5 * full);
+    EXPECT_GT(own[0], -0.6 * full);
+}
 
 TEST(Terms, NormalisedVolumeFractionHasNoLatticeErrorInsideAndNoneBeyondTheSoil) {
     // The default kernel's lattice sum varies by 5.8e-3 with the offset of the point: the paper's

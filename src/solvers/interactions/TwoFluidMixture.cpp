@@ -5,6 +5,7 @@
 #include "models/integrators/Integrator.h"
 #include "solvers/PeriodicImage.h"
 #include "terms/mixture/DarcyDrag.h"
+#include "terms/mixture/DragSlipInterpolation.h"
 #include "terms/mixture/PorePressureForce.h"
 #include "terms/mixture/PressureExchange.h"
 #include "terms/mixture/SoilVolumeRate.h"
@@ -24,6 +25,26 @@ constexpr const char* kSolidFraction =
 constexpr const char* kSoilShare = "soilShare"; // of a wall particle's volume (DarcyDrag)
 constexpr const char* kPorePressure = "porePressure";         // p', Eq. 20
 constexpr const char* kPressureGradient = "pressureGradient"; // the water's, from its material
+
+/// The other phase's velocity interpolated at a particle of velocity v, less v (dragSlip
+/// interpolated; 0 without the other phase in its kernel).
+template <int D> Vec<D> slipAgainst(const MixtureSums<D>& sums, const Vec<D>& v) {
+    if (!(sums.slipWeight > 0)) return Vec<D>::Zero();
+    return term::DragSlipInterpolation::atParticle<D>(sums) - v;
+}
+
+/// R times the parent's value at each image of `images` (a mirror's: vectors reflect).
+template <int D>
+void reflectToImages(const std::vector<ImageSource<D>>& images, const std::vector<Vec<D>>& values,
+                     std::vector<std::vector<Vec<D>>>& out) {
+    out.resize(images.size());
+    for (std::size_t m = 0; m < images.size(); ++m) {
+        const auto& parent = images[m].set->scalar("imageParent");
+        out[m].resize(parent.size());
+        for (std::size_t k = 0; k < parent.size(); ++k)
+            out[m][k] = images[m].rotation * values[static_cast<std::size_t>(parent[k])];
+    }
+}
 
 bool declares(const std::vector<FieldSpec>& fields, const std::string& name) {
     return std::any_of(fields.begin(), fields.end(),
@@ -71,6 +92,9 @@ void TwoFluidMixture<D>::configure(const Dictionary& schemes, const SceneFacts<D
     reinitialiseEvery_ = schemes.get<int>("volumeFractionReinitialisation", allowed::atLeast(0));
     normalised_ = schemes.get<std::string>("volumeFraction",
                                            allowed::oneOf({"normalised", "sum"})) == "normalised";
+    interpolatedSlip_ =
+        schemes.get<std::string>("dragSlip", allowed::oneOf({"interpolated", "pairwise"})) ==
+        "interpolated";
     normalisation_.reference =
         VolumeFractionNormalisation::latticeMinimum(*scene.kernel, scene.dx, D);
     dragNumber_ = schemes.get<double>("dragNumber", allowed::range(0.0, 10.0, true, true));
@@ -131,16 +155,20 @@ auto TwoFluidMixture<D>::waterSources(const CoupledState<D>& s) const -> std::ve
         const Vec<D>* gradP = normaliser ? set.vector(kPressureGradient).data() : nullptr;
         return WaterSource{{set.position().data(), set.vector("velocity").data(),
                             set.scalar("mass").data(), set.scalar("density").data(),
-                            set.scalar("pressure").data(), cd, gradP, normaliser},
+                            set.scalar("pressure").data(), cd, gradP, normaliser, nullptr},
                            &s.lists(s.solidSet, listSet)};
     };
+    const bool slip = interpolatedSlip_ && slipsCurrent_;
     std::vector<WaterSource> out{source(s.fluid, dragCoefficient_.data(),
                                         exchange ? exchangeNormaliser_.data() : nullptr,
                                         s.fluidSet)};
-    for (std::size_t m = 0; m < s.fluidImages.size(); ++m)
+    if (slip) out.back().fields.slip = fluidSlip_.data();
+    for (std::size_t m = 0; m < s.fluidImages.size(); ++m) {
         out.push_back(source(*s.fluidImages[m].set, imageDrag_[m].data(),
                              exchange ? imageNormaliser_[m].data() : nullptr,
                              s.fluidImages[m].list));
+        if (slip) out.back().fields.slip = fluidImageSlip_[m].data();
+    }
     for (std::size_t w = 0; w < s.walls.size(); ++w)
         if (mixtureWall(s, w))
             out.push_back(source(s.walls[w], wallDrag_[w].data(), nullptr, s.firstWall + w));
@@ -154,17 +182,20 @@ auto TwoFluidMixture<D>::soilSources(const CoupledState<D>& s) const -> std::vec
                       const double* share, std::size_t listSet) {
         return SoilSource{{set.position().data(), set.vector("velocity").data(),
                            set.scalar("mass").data(), set.scalar("density").data(), phi, rhoRate,
-                           share},
+                           share, nullptr},
                           &s.lists(s.fluidSet, listSet)};
     };
+    const bool slip = interpolatedSlip_ && slipsCurrent_;
     std::vector<SoilSource> out{source(s.solid, soilFraction_.data(),
                                        s.solid.scalar(rateName("density")).data(), nullptr,
                                        s.solidSet)};
+    if (slip) out.back().fields.slip = solidSlip_.data();
     for (std::size_t m = 0; m < s.solidImages.size(); ++m) {
         const ParticleSet<D>& img = *s.solidImages[m].set;
         out.push_back(source(img, imageSoilFraction_[m].data(),
                              img.scalar(rateName("density")).data(), nullptr,
                              s.solidImages[m].list));
+        if (slip) out.back().fields.slip = solidImageSlip_[m].data();
     }
     // The walls' density, and with it their volume, follows the water's continuity.
     for (std::size_t w = 0; w < s.walls.size(); ++w)
@@ -237,7 +268,7 @@ void TwoFluidMixture<D>::atWaterPositions(const CoupledState<D>& s, Out&& out) c
     const auto n = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t a = 0; a < n; ++a) {
-        const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}, 1.0};
+        const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}, 1.0, {}};
         MixtureSums<D> sums;
         for (const auto& src : sources)
             mixtureNeighbours<D, PER, Terms>(water, src.fields, src.list->begin(a),
@@ -360,23 +391,58 @@ void TwoFluidMixture<D>::dragCoefficients(const ParticleSet<D>& set,
     drag_->coefficients(phi.data(), intrinsicDensity_.data(), out.data(), n);
 }
 
-/// Eq. 20 at every soil particle.
-template <int D>
-template <bool PER>
-void TwoFluidMixture<D>::porePressure(CoupledState<D>& s) const {
+/// Eq. 20 at every soil particle; dragSlip interpolated: its slip s_i against the water and its
+/// images (not the walls).
+template <int D> template <bool PER> void TwoFluidMixture<D>::porePressure(CoupledState<D>& s) {
     const auto& x = s.solid.position();
+    const auto& v = s.solid.vector("velocity");
     auto& pp = s.solid.scalar(kPorePressure);
     const auto sources = waterSources(s);
     const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
+    const std::size_t waterSets = 1 + s.fluidImages.size();
     const auto n = static_cast<std::ptrdiff_t>(x.size());
+    solidSlip_.resize(interpolatedSlip_ ? x.size() : 0);
+    withBool(interpolatedSlip_, [&](auto slip) {
+        using Water = TermList<term::PorePressureInterpolation,
+                               Optional<decltype(slip)::value, term::DragSlipInterpolation>>;
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const MixtureSoil<D> soil{x[i], {}, 0.0, 0.0, 0.0};
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            const MixtureSoil<D> soil{x[i], {}, 0.0, 0.0, 0.0, {}};
+            MixtureSums<D> sums;
+            for (std::size_t k = 0; k < sources.size(); ++k)
+                if (k < waterSets)
+                    mixtureNeighbours<D, PER, Water>(soil, sources[k].fields,
+                                                     sources[k].list->begin(i),
+                                                     sources[k].list->size(i), c, sums);
+                else
+                    mixtureNeighbours<D, PER, TermList<term::PorePressureInterpolation>>(
+                        soil, sources[k].fields, sources[k].list->begin(i),
+                        sources[k].list->size(i), c, sums);
+            pp[i] = sums.interpolated;
+            if constexpr (decltype(slip)::value) solidSlip_[i] = slipAgainst<D>(sums, v[i]);
+        }
+    });
+}
+
+/// dragSlip interpolated: each water particle's slip s_a against the soil and its images.
+template <int D> template <bool PER> void TwoFluidMixture<D>::waterSlip(const CoupledState<D>& s) {
+    const auto& x = s.fluid.position();
+    const auto& v = s.fluid.vector("velocity");
+    const auto sources = soilSources(s);
+    const MixtureConstants<D, PER> c{scene_.kernel, PeriodicImage<D, PER>(*scene_.grid)};
+    const std::size_t soilSets = 1 + s.solidImages.size();
+    const auto n = static_cast<std::ptrdiff_t>(x.size());
+    fluidSlip_.resize(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t a = 0; a < n; ++a) {
+        const MixtureWater<D> water{x[a], {}, 0.0, 0.0, 0.0, {}, 1.0, {}};
         MixtureSums<D> sums;
-        for (const auto& src : sources)
-            mixtureNeighbours<D, PER, TermList<term::PorePressureInterpolation>>(
-                soil, src.fields, src.list->begin(i), src.list->size(i), c, sums);
-        pp[i] = sums.interpolated;
+        for (std::size_t k = 0; k < soilSets; ++k)
+            mixtureNeighbours<D, PER, TermList<term::DragSlipInterpolation>>(
+                water, sources[k].fields, sources[k].list->begin(a), sources[k].list->size(a), c,
+                sums);
+        // Against the soil it drags: the water's own slip.
+        fluidSlip_[a] = -slipAgainst<D>(sums, v[a]);
     }
 }
 
@@ -414,7 +480,14 @@ template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {
     periodicOrNot([&](auto per) {
         constexpr bool PER = decltype(per)::value;
         if (exchange) exchangeNormaliser<PER>(s);
+        slipsCurrent_ = false;
         porePressure<PER>(s);
+        if (interpolatedSlip_) {
+            waterSlip<PER>(s);
+            reflectToImages(s.solidImages, solidSlip_, solidImageSlip_);
+            reflectToImages(s.fluidImages, fluidSlip_, fluidImageSlip_);
+            slipsCurrent_ = true;
+        }
         withBool(exchange, [&](auto ex) {
             constexpr bool EX = decltype(ex)::value;
             withBool(normalised_,
@@ -422,6 +495,7 @@ template <int D> void TwoFluidMixture<D>::addRates(CoupledState<D>& s) {
             solidRates<PER, EX>(s);
         });
     });
+    slipsCurrent_ = false;
 }
 
 /// At each water particle: d phi_l / dt (Eq. 24, the time derivative of Eq. 23 as the case
@@ -452,7 +526,8 @@ void TwoFluidMixture<D>::fluidRates(CoupledState<D>& s) {
                                     p[a],
                                     dragCoefficient_[a],
                                     EX ? gradP[a] : Vec<D>::Zero(),
-                                    EX ? exchangeNormaliser_[a] : 1.0};
+                                    EX ? exchangeNormaliser_[a] : 1.0,
+                                    interpolatedSlip_ ? fluidSlip_[a] : Vec<D>::Zero()};
         MixtureSums<D> sums;
         for (const auto& src : sources)
             mixtureNeighbours<D, PER, typename MixtureSelection<EX, NORM>::WaterFromSoil>(
@@ -488,7 +563,10 @@ void TwoFluidMixture<D>::solidRates(CoupledState<D>& s) {
     solidRelaxation_.resize(x.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const MixtureSoil<D> soil{x[i], v[i], m[i] / rho[i], relative ? pp[i] : 0.0, phi[i]};
+        const MixtureSoil<D> soil{
+            x[i],          v[i],
+            m[i] / rho[i], relative ? pp[i] : 0.0,
+            phi[i],        interpolatedSlip_ ? solidSlip_[i] : Vec<D>::Zero()};
         MixtureSums<D> sums;
         // The water phase and its images first, then the walls standing for water.
         for (std::size_t k = 0; k < waterSets; ++k)

@@ -75,7 +75,8 @@ private:
     template <bool PER, bool NORM> void liquidFraction(const CoupledState<D>& s, double* out) const;
     void updateLiquidFraction(CoupledState<D>& s) const;
     void updateSoilFraction(const CoupledState<D>& s) const;
-    template <bool PER> void porePressure(CoupledState<D>& s) const;
+    template <bool PER> void porePressure(CoupledState<D>& s);
+    template <bool PER> void waterSlip(const CoupledState<D>& s);
     template <bool PER> void exchangeNormaliser(const CoupledState<D>& s);
     void dragCoefficients(const ParticleSet<D>& set, std::vector<double>& out) const;
     template <bool PER, bool EX, bool NORM> void fluidRates(CoupledState<D>& s);
@@ -91,6 +92,9 @@ private:
     PoreForce poreForce_ = PoreForce::relative;
     /// Eq. 23 over the soil's kernel sum inside the mixture (`normalised`), or the paper's sum.
     bool normalised_ = true;
+    /// The drag's slip: each pair's v_a - v_i, or the two particles' interpolated slips
+    /// (term::DarcyDrag).
+    bool interpolatedSlip_ = false;
     VolumeFractionNormalisation normalisation_{1.0};
     int reinitialiseEvery_ = 0;
     double dragNumber_ = 1.0, estimatedTimeStep_ = 0.0;
@@ -101,11 +105,17 @@ private:
     std::vector<double> exchangeNormaliser_; ///< exchange form: 1 / N_a at the water (Eq. 23)
     std::vector<std::vector<double>> wallDrag_;
     mutable std::vector<double> intrinsicDensity_;
-    std::vector<double> evolvedFraction_; ///< phi_l by Eq. 24 before a reinitialisation
+    std::vector<double> evolvedFraction_;      ///< phi_l by Eq. 24 before a reinitialisation
     mutable std::vector<double> soilFraction_; ///< phi_s = rho / rho~_s at the soil particles
     /// At the image particles (mirrors): the soil's phi_s, the water's C_d and 1 / N_a.
     mutable std::vector<std::vector<double>> imageSoilFraction_;
     std::vector<std::vector<double>> imageDrag_, imageNormaliser_;
+    /// dragSlip interpolated: s at the water and soil particles and their images.
+    std::vector<Vec<D>> fluidSlip_, solidSlip_;
+    std::vector<std::vector<Vec<D>>> fluidImageSlip_, solidImageSlip_;
+    /// Whether the slips are this rate evaluation's (the sources carry them only then: the
+    /// images' count changes as they are remade).
+    bool slipsCurrent_ = false;
     double grainDensity_ = 0.0; ///< rho~_s = rho0 / phi0 of the soil
 };
 

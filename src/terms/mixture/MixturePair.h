@@ -22,6 +22,7 @@ template <int D> struct MixtureWaterSource {
     const double *m, *rho, *p, *cd;
     const Vec<D>* gradP;      ///< the water's pressure gradient (exchange form; water phase only)
     const double* normaliser; ///< 1 / Eq. 23's normalisation (exchange form; water phase only)
+    const Vec<D>* slip;       ///< dragSlip interpolated: each particle's slip s_a (null: pairwise)
 };
 
 /// A set whose particles the water sees as soil: the soil phase, or a wall set.
@@ -32,6 +33,7 @@ template <int D> struct MixtureSoilSource {
     /// The share of a wall particle's volume that the soil fills (the soil's volume over the
     /// water's in its kernel, at most 1; 0 beside clear water); null for the soil, all of it.
     const double* soilShare;
+    const Vec<D>* slip; ///< dragSlip interpolated: each particle's slip s_i (null: pairwise)
 };
 
 /// Water particle a, as the mixture's terms read it.
@@ -40,12 +42,14 @@ template <int D> struct MixtureWater {
     double volume, pressure, cd; ///< V = m / rho, p, C_d of its drag law
     Vec<D> gradP;                ///< exchange form: its pressure gradient
     double normaliser;           ///< exchange form: 1 / Eq. 23's normalisation (1: the sum)
+    Vec<D> slip;                 ///< dragSlip interpolated: its slip s_a
 };
 
 /// Soil particle i, as the mixture's terms read it.
 template <int D> struct MixtureSoil {
     Vec<D> x, v;
     double volume, porePressure, phi; ///< V = m / rho, p' (Eq. 20; 0 in the absolute form), phi_s
+    Vec<D> slip;                      ///< dragSlip interpolated: its slip s_i
 };
 
 template <int D, bool PER> struct MixtureConstants {
@@ -104,6 +108,11 @@ template <int D> struct MixtureSums {
     double solidVolume = 0.0;    ///< Eq. 23: sum_j V_j phi_j W_aj
     double soilVolume = 0.0;     ///< sum_j V_j W_aj, Eq. 23's normalisation
     double soilVolumeRate = 0.0; ///< its time derivative (Eq. 24 normalised)
+    /// DragSlipInterpolation over the other phase: the sums of w_ij, w_ij v_j, w_ij r_ij and
+    /// w_ij r_ij (x) r_ij, w_ij v_j (x) r_ij (r_ij = x_j - x_i) of a linear fit at i.
+    double slipWeight = 0.0;
+    std::array<double, D> slipVelocity{}, slipOffset{};
+    std::array<std::array<double, D>, D> slipOffset2{}, slipVelocityOffset{};
 };
 
 /// The fused loop of Terms over the `m` neighbours js (of `n`) of particle i.
