@@ -5,8 +5,10 @@
                           [--threads 2] [--out benchmarks/results/mixture]
 
 Runs tutorials/saturatedColumn2D (water 2400 and soil 1200 particles coupled by
-twoFluidMixture) and the same tank with its soil removed (water only: no soil phase, no
-interaction), each -maxSteps STEPS, interleaved, REPEATS times, and reads the solver's own stage
+twoFluidMixture), the same on the paper's pairwise drag (dragSlip: pairwise, against the
+default interpolated slip: the cost of the slips' passes) and the same tank with its soil
+removed (water only: no soil phase, no interaction), each -maxSteps STEPS, interleaved, REPEATS
+times, and reads the solver's own stage
 timers (TFSPH_PHASE_TIMES). Per stage and in total it reports microseconds per particle-step
 (stage seconds / (particles of the scene x steps)) and, for the mixture's stages, per particle
 of the phase they run over (the mixture loop over water plus soil). Medians over the repeats,
@@ -31,7 +33,7 @@ STAGES = ("neighbours", "wallLoop", "fluidLoop", "soilLoop", "soilLaw", "mixture
           "integration")
 
 
-def prepare(work, name, water_only):
+def prepare(work, name, water_only, drag_slip=None):
     d = os.path.join(work, name)
     shutil.rmtree(d, ignore_errors=True)
     for sub in ("system", "constant"):
@@ -48,6 +50,13 @@ def prepare(work, name, water_only):
         schemes = os.path.join(d, "system", "sphSchemes")
         text = open(schemes).read()
         open(schemes, "w").write(text[:text.index("interactions:")])
+    if drag_slip:
+        schemes = os.path.join(d, "system", "sphSchemes")
+        text = open(schemes).read()
+        if "\n  mixture:\n" not in text:
+            sys.exit(f"{schemes}: no 'mixture:' entry under 'interactions:'; update this script")
+        open(schemes, "w").write(text.replace("\n  mixture:\n",
+                                              f"\n  mixture:\n    dragSlip: {drag_slip}\n", 1))
     return d
 
 
@@ -77,7 +86,9 @@ def main():
     ap.add_argument("--out", default=os.path.join(TOP, "benchmarks", "results", "mixture"))
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="tfsphMixture")
-    cases = {"mixture": prepare(work, "mixture", False), "water only": prepare(work, "water", True)}
+    cases = {"mixture": prepare(work, "mixture", False),
+             "mixture, pairwise drag": prepare(work, "pairwise", False, "pairwise"),
+             "water only": prepare(work, "water", True)}
     samples = {k: [] for k in cases}
     for _ in range(a.repeats):
         for k, d in cases.items():
@@ -96,24 +107,28 @@ def main():
             f.write(f"{r[0]},{r[1]},{r[2]},{r[3]},{r[4]:.5g},{r[5]:.5g},{r[6]:.5g}\n")
     get = {(r[0], r[1]): r for r in rows}
     mix, water = get[("mixture", "total")], get[("water only", "total")]
+    pair = get[("mixture, pairwise drag", "total")]
     with open(a.out + ".md", "w") as f:
         f.write(f"Mixture against water only (tutorials/saturatedColumn2D), {a.steps} steps, "
                 f"{a.threads} threads, medians of {a.repeats} (min-max), us per particle-step:\n\n")
-        f.write("| stage | mixture | water only |\n|---|---|---|\n")
+        f.write("| stage | mixture | mixture, pairwise drag | water only |\n|---|---|---|---|\n")
         for stage in STAGES + ("total",):
-            m, w = get[("mixture", stage)], get[("water only", stage)]
-            f.write(f"| {stage} | {m[4]:.3f} ({m[5]:.3f}-{m[6]:.3f}) | "
-                    f"{w[4]:.3f} ({w[5]:.3f}-{w[6]:.3f}) |\n")
+            cells = [get[(k, stage)] for k in cases]
+            f.write(f"| {stage} | " + " | ".join(f"{c[4]:.3f} ({c[5]:.3f}-{c[6]:.3f})" for c in cells)
+                    + " |\n")
         f.write(f"\nScenes: mixture {mix[2]} particles (water, soil, walls), water only "
                 f"{water[2]}. The mixture loop costs "
                 f"{get[('mixture', 'mixtureLoop')][4]:.3f} us per particle-step of the scene; "
                 f"per step the mixture scene costs {mix[4] * mix[2] / (water[4] * water[2]):.2f} "
-                f"times the water-only one.\n")
+                f"times the water-only one; the interpolated slip costs {mix[4] / pair[4]:.3f} times "
+                f"the pairwise drag per particle-step (mixture loop "
+                f"{get[('mixture', 'mixtureLoop')][4] / get[('mixture, pairwise drag', 'mixtureLoop')][4]:.2f}"
+                f" times).\n")
     fig, ax = plt.subplots(figsize=(7.5, 4))
-    width = 0.38
+    width = 0.27
     xs = range(len(STAGES))
-    for j, k in enumerate(("mixture", "water only")):
-        ax.bar([x + (j - 0.5) * width for x in xs], [get[(k, s)][4] for s in STAGES], width,
+    for j, k in enumerate(cases):
+        ax.bar([x + (j - 1) * width for x in xs], [get[(k, s)][4] for s in STAGES], width,
                yerr=[[get[(k, s)][4] - get[(k, s)][5] for s in STAGES],
                      [get[(k, s)][6] - get[(k, s)][4] for s in STAGES]], label=k, capsize=2)
     ax.set_xticks(list(xs))

@@ -61,7 +61,8 @@ struct DragSlipInterpolation {
                 cov(d, k) = acc.slipOffset2[d][k] / w - offset[d] * offset[k];
                 vr(d, k) = acc.slipVelocityOffset[d][k] / w - mean[d] * offset[k];
             }
-        const Eigen::SelfAdjointEigenSolver<M> eig(cov, Eigen::EigenvaluesOnly);
+        Eigen::SelfAdjointEigenSolver<M> eig;
+        eig.computeDirect(cov, Eigen::EigenvaluesOnly); // closed form for 2 x 2 and 3 x 3
         const auto& l = eig.eigenvalues();
         double spread = 0.0; // the neighbours' mean square distance per direction
         for (int d = 0; d < D; ++d) spread += acc.slipOffset2[d][d] / (w * D);
