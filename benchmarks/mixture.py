@@ -2,13 +2,15 @@
 """Cost of the two-fluid mixture per particle-step against the water-only loop.
 
     benchmarks/mixture.py [--solver build/applications/tfsphSolver] [--steps 300] [--repeats 3]
-                          [--threads 2] [--out benchmarks/results/mixture]
+                          [--threads 2] [--baseline-solver OTHER/tfsphSolver]
+                          [--out benchmarks/results/mixture]
 
 Runs tutorials/saturatedColumn2D (water 2400 and soil 1200 particles coupled by
 twoFluidMixture), the same on the paper's pairwise drag (dragSlip: pairwise, against the
 default interpolated slip: the cost of the slips' passes) and the same tank with its soil
 removed (water only: no soil phase, no interaction), each -maxSteps STEPS, interleaved, REPEATS
-times, and reads the solver's own stage
+times (with --baseline-solver, the default mixture also with that solver, another build, in the
+same interleaving), and reads the solver's own stage
 timers (TFSPH_PHASE_TIMES). Per stage and in total it reports microseconds per particle-step
 (stage seconds / (particles of the scene x steps)) and, for the mixture's stages, per particle
 of the phase they run over (the mixture loop over water plus soil). Medians over the repeats,
@@ -83,16 +85,21 @@ def main():
     ap.add_argument("--steps", type=int, default=300)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--baseline-solver", help="another build's tfsphSolver, run on the mixture too")
     ap.add_argument("--out", default=os.path.join(TOP, "benchmarks", "results", "mixture"))
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="tfsphMixture")
     cases = {"mixture": prepare(work, "mixture", False),
              "mixture, pairwise drag": prepare(work, "pairwise", False, "pairwise"),
              "water only": prepare(work, "water", True)}
+    solvers = {k: a.solver for k in cases}
+    if a.baseline_solver:
+        cases["mixture, baseline build"] = cases["mixture"]
+        solvers["mixture, baseline build"] = a.baseline_solver
     samples = {k: [] for k in cases}
     for _ in range(a.repeats):
         for k, d in cases.items():
-            samples[k].append(run(a.solver, d, a.steps, a.threads))
+            samples[k].append(run(solvers[k], d, a.steps, a.threads))
     rows = []
     for k, runs in samples.items():
         particles, steps = runs[0][1], runs[0][2]
@@ -111,7 +118,7 @@ def main():
     with open(a.out + ".md", "w") as f:
         f.write(f"Mixture against water only (tutorials/saturatedColumn2D), {a.steps} steps, "
                 f"{a.threads} threads, medians of {a.repeats} (min-max), us per particle-step:\n\n")
-        f.write("| stage | mixture | mixture, pairwise drag | water only |\n|---|---|---|---|\n")
+        f.write("| stage | " + " | ".join(cases) + " |\n|---|" + "---|" * len(cases) + "\n")
         for stage in STAGES + ("total",):
             cells = [get[(k, stage)] for k in cases]
             f.write(f"| {stage} | " + " | ".join(f"{c[4]:.3f} ({c[5]:.3f}-{c[6]:.3f})" for c in cells)
@@ -124,11 +131,15 @@ def main():
                 f"the pairwise drag per particle-step (mixture loop "
                 f"{get[('mixture', 'mixtureLoop')][4] / get[('mixture, pairwise drag', 'mixtureLoop')][4]:.2f}"
                 f" times).\n")
+        if a.baseline_solver:
+            base = get[("mixture, baseline build", "total")]
+            f.write(f"\nThis build against the baseline build ({a.baseline_solver}), the same case: "
+                    f"{mix[4] / base[4]:.3f} per particle-step.\n")
     fig, ax = plt.subplots(figsize=(7.5, 4))
-    width = 0.27
+    width = 0.8 / len(cases)
     xs = range(len(STAGES))
     for j, k in enumerate(cases):
-        ax.bar([x + (j - 1) * width for x in xs], [get[(k, s)][4] for s in STAGES], width,
+        ax.bar([x + (j - (len(cases) - 1) / 2) * width for x in xs], [get[(k, s)][4] for s in STAGES], width,
                yerr=[[get[(k, s)][4] - get[(k, s)][5] for s in STAGES],
                      [get[(k, s)][6] - get[(k, s)][4] for s in STAGES]], label=k, capsize=2)
     ax.set_xticks(list(xs))
