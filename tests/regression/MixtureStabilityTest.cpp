@@ -200,3 +200,28 @@ TEST(MixtureStability, RelativePorePressureRemovesTheSpuriousForceOfDisorder) {
 }
 
 } // namespace
+
+TEST(MixtureStability, TheSceneReportStatesTheDragsSlipAndRefusesAnUnknownOne) {
+    auto report = [](const std::string& dir) {
+        Case c(dir);
+        Scene<2> s(c);
+        std::string all;
+        for (const auto& line : s.describe()) all += line + "\n";
+        return all;
+    };
+    const std::string dir = test::symmetricColumn("dragSlipReport", "mixture", false);
+    EXPECT_NE(report(dir).find("drag (Eq. 4) on the two particles' interpolated slips"),
+              std::string::npos);
+    test::setKey(dir, "system/sphSchemes", "interactions.mixture.dragSlip", "pairwise");
+    EXPECT_NE(report(dir).find("drag (Eq. 4) on each pair's v_a - v_i"), std::string::npos);
+    test::setKey(dir, "system/sphSchemes", "interactions.mixture.dragSlip", "smoothed");
+    try {
+        report(dir);
+        FAIL() << "dragSlip: smoothed must be refused";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("dragSlip"), std::string::npos) << what;
+        EXPECT_NE(what.find("interpolated"), std::string::npos) << what;
+        EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;
+    }
+}

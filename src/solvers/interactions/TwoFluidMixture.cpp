@@ -609,7 +609,7 @@ std::vector<std::string> TwoFluidMixture<D>::describe(const std::string& name) c
     out.push_back(fmt::format("  {}: two-fluid mixture, drag {}", name, drag_->describe()));
     out.push_back(fmt::format(
         "  {} terms: volume fraction phi_l (Eq. 23{}, Eq. 24{}), buoyancy {} (Eqs. 19-22), drag "
-        "(Eq. 4), drag time-step limit dragNumber {} / relaxation rate",
+        "(Eq. 4) on {}, drag time-step limit dragNumber {} / relaxation rate",
         name,
         normalised_ ? fmt::format(" over the soil's kernel sum, at least S_ref = {:.6f}",
                                   normalisation_.reference)
@@ -619,6 +619,8 @@ std::vector<std::string> TwoFluidMixture<D>::describe(const std::string& name) c
         poreForce_ == PoreForce::relative   ? "relative to p' (Eq. 21)"
         : poreForce_ == PoreForce::absolute ? "absolute (naive -phi grad p, Eq. 19 with p' = 0)"
                                             : "exchange of the water's pressure force",
+        interpolatedSlip_ ? "the two particles' interpolated slips (dragSlip interpolated)"
+                          : "each pair's v_a - v_i (dragSlip pairwise)",
         dragNumber_));
     auto loops = [&](auto selection) {
         using Select = decltype(selection);
