@@ -4,7 +4,8 @@ tutorials/impingingJet2D.
 
     benchmarks/jets/study.py [--end-time 1.0] [--dx 0.005] [--jobs 2] [--threads 1]
                              [--groups speed,width,height,flux,cohesion,packing] [--reuse]
-                             [--checkpoint-wall 600] [--build build]
+                             [--cohesions 0,0.5,2,5,10,25] [--checkpoint-wall 600]
+                             [--build build]
                              [--out benchmarks/results/jets/study]
 
 Each run is a copy of the tutorial (the half tank against its mirror, loose soil, E = 1 MPa)
@@ -25,10 +26,15 @@ paper reports:
             against the tensile instability a cohesive soil's tension meets, as in
             tutorials/cohesiveCut2D; Fig. 21): smaller craters for larger c. The paper's c acts
             on the intrinsic stress (Eqs. 10-13), so these runs take cohesionConvention:
-            intrinsicStress (c_eff = phi_s c on the soil's stored, partial stress)
+            intrinsicStress (c_eff = phi_s c on the soil's stored, partial stress);
+            --cohesions runs a subset
   packing   loose (phi_s0 0.55) and dense (0.60) (D_j 0.04, V_j 1; Figs. 22-23): dense shallower
             and narrower; the soil's excess pore pressure under the jet (x < D_j, the top 0.03 m
-            of the bed there) negative in the dense bed, positive in the loose one
+            of the bed there) negative in the dense bed, positive in the loose one, measured
+            twice: over the hydrostatic pressure of the still water at the same depth (the
+            paper's definition), and over the water's pressure at the bed's surface above
+            plus the hydrostatic of the depth below it (the jet's stagnation load on the
+            surface taken out, so that what is left is the skeleton's dilatancy or contraction)
 
 Runs live in benchmarks/runs/jets_dx<DX>, one folder per spacing, and run a private copy of
 the build's applications (build/ may be rebuilt meanwhile; --reuse keeps the copy, since a
@@ -94,12 +100,15 @@ GROUPS = {
     "width": ("D_j [m]", lambda r: r.dj, [Run(dj=d) for d in (0.02, 0.04)]),
     "height": ("H_j [m]", lambda r: r.hj, [Run(hj=h) for h in (0.05, 0.1, 0.15)]),
     "flux": ("D_j [m] at Q = 0.02 m^2/s", lambda r: r.dj, [Run(), Run(vj=0.5, dj=0.04)]),
-    "cohesion": ("c [kPa]", lambda r: r.cohesion / 1e3,
-                 [Run(cohesion=c, stress=True, convention="intrinsicStress")
-                  for c in (0.0, 0.5e3, 2e3, 5e3, 10e3, 25e3)]),
+    "cohesion": ("c [kPa]", lambda r: r.cohesion / 1e3, []),  # filled by cohesion_runs
     "packing": ("packing", lambda r: r.packing,
                 [Run(dj=0.04, packing=p) for p in ("loose", "dense")]),
 }
+
+
+def cohesion_runs(kpa):
+    """The cohesion group's runs for the cohesions `kpa` [kPa], in rising order."""
+    return [Run(cohesion=1e3 * c, stress=True, convention="intrinsicStress") for c in sorted(kpa)]
 
 
 def geometry(dx, dj, hj):
@@ -203,19 +212,35 @@ def execute(args, run):
     resumed = RE_RESUMED.findall(log)  # a resumed run's End counts the steps since its restart
     return {"rows": rows, "wall_s": float(end[2]), "segments": 1 + len(resumed),
             "steps": int(end[1]) + (int(resumed[-1]) if resumed else 0),
-            "excess": excess_pore_pressure(args, case, run)}
+            "excess": excess_pore_pressure(args, case, run, args.dx)}
 
 
-def excess_pore_pressure(args, case, run):
-    """Mean porePressure - rho_w g (D_w - y) of the soil under the jet at the last write time."""
-    out = case / "postProcessing" / "soil_last.csv"
-    subprocess.run([str(args.bindir / "tfsphToCsv"), "-case", str(case), "--block", "soil",
+def last_block(args, case, block):
+    """The block's particles at the last write time, as a structured array (tfsphToCsv)."""
+    out = case / "postProcessing" / f"{block}_last.csv"
+    subprocess.run([str(args.bindir / "tfsphToCsv"), "-case", str(case), "--block", block,
                     "--output", str(out)], check=True, stdout=subprocess.DEVNULL,
                    env=child_env(args.bindir))
-    d = np.genfromtxt(out, delimiter=",", names=True)
-    column = d["x"] < run.dj
-    under = column & (d["y"] > d["y"][column].max() - 0.03)
-    return float((d["porePressure"] - 1000.0 * 9.81 * (LEVEL - d["y"]))[under].mean())
+    return np.genfromtxt(out, delimiter=",", names=True)
+
+
+def excess_pore_pressure(args, case, run, dx):
+    """The soil's mean excess pore pressure under the jet at the last write time (x < D_j, the
+    top 0.03 m of the bed there), twice: over the still water's hydrostatic pressure at the same
+    depth, rho_w g (D_w - y), and over the water's mean pressure within 2 dx above the bed's
+    surface there plus rho_w g (y_surface - y)."""
+    soil, water = last_block(args, case, "soil"), last_block(args, case, "water")
+    rho_g = 1000.0 * 9.81
+    column = soil["x"] < run.dj
+    surface = soil["y"][column].max()
+    under = column & (soil["y"] > surface - 0.03)
+    above = (water["x"] < run.dj) & (water["y"] > surface) & (water["y"] < surface + 2 * dx)
+    if not above.any():
+        sys.exit(f"{case}: no water within 2 dx above the bed's surface at x < D_j")
+    at_surface = float(water["pressure"][above].mean())
+    hydrostatic = soil["porePressure"] - rho_g * (LEVEL - soil["y"])
+    over_surface = soil["porePressure"] - at_surface - rho_g * (surface - soil["y"])
+    return float(hydrostatic[under].mean()), float(over_surface[under].mean())
 
 
 def last(result, key):
@@ -269,18 +294,23 @@ def trends(results):
                     f"axis depth {mm(n)} mm for (D_j 0.02, V_j 1), (0.04, 0.5)", falling(n)))
     if all(n in results for n in g("cohesion")):
         n = g("cohesion")
+        kpa = ", ".join(f"{r.cohesion / 1e3:g}" for r in GROUPS["cohesion"][2])
         out.append(("cohesion", "smaller craters for larger cohesion (Fig. 21)",
-                    f"axis depth {mm(n)} mm for c 0, 0.5, 2, 5, 10, 25 kPa",
+                    f"axis depth {mm(n)} mm for c {kpa} kPa",
                     all(depth[a] >= depth[b] for a, b in zip(n, n[1:])) and depth[n[0]] > depth[n[-1]]))
     if all(n in results for n in g("packing")):
         loose, dense = g("packing")
-        pl, pd = results[loose]["excess"], results[dense]["excess"]
+        (pl, sl), (pd, sd) = results[loose]["excess"], results[dense]["excess"]
         out.append(("packing", "dense shallower and narrower (Fig. 22)",
                     f"axis depth {mm([loose, dense])} mm, width {mm([loose, dense], width)} mm "
                     "(loose, dense)",
                     depth[dense] < depth[loose] and width[dense] < width[loose]))
         out.append(("packing", "excess pore pressure under the jet: dense negative, loose "
-                    "positive (Fig. 23)", f"{pl:+.0f} Pa loose, {pd:+.0f} Pa dense", pd < 0 < pl))
+                    "positive (Fig. 23), over the still water's hydrostatic",
+                    f"{pl:+.0f} Pa loose, {pd:+.0f} Pa dense", pd < 0 < pl))
+        out.append(("packing", "the same over the water's pressure at the bed's surface above "
+                    "(the jet's stagnation load taken out)",
+                    f"{sl:+.0f} Pa loose, {sd:+.0f} Pa dense", sd < 0 < sl))
     return out
 
 
@@ -312,11 +342,11 @@ def write(args, results):
     with open(f"{args.out}.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["run", "t", "axisDepth", "maxDepth", "width", "crestHeight", "crestAt",
-                    "wall_s", "excessPorePressureEnd"])
+                    "wall_s", "excessPorePressureEnd", "excessOverSurfaceEnd"])
         for name, res in sorted(results.items()):
             for row in res["rows"]:
                 w.writerow([name, row["t"], row["axisDepth"], row["maxDepth"], row["width"],
-                            row["crestHeight"], row["crestAt"], res["wall_s"], res["excess"]])
+                            row["crestHeight"], row["crestAt"], res["wall_s"], *res["excess"]])
     lines = [f"# Impinging jet parameter study (dx {args.dx:g} m, to {args.end_time:g} s, "
              f"{args.threads} thread(s) per run)", "",
              "| group | the paper | this study | shown |", "|---|---|---|---|"]
@@ -324,13 +354,14 @@ def write(args, results):
         lines.append(f"| {group} | {paper} | {numbers} | {'yes' if shown else 'no'} |")
     lines += ["", "| run | wall [s] (its last segment) | segments | steps | axis depth [mm] | "
               "by erosion alone [mm] | eroded [m²] | settlement [m²] | width [mm] | "
-              "excess pore pressure [Pa] |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+              "excess pore pressure [Pa] | over the surface's water [Pa] |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name, res in sorted(results.items()):
         lines.append(f"| {name} | {res['wall_s']:.0f} | {res['segments']} | {res['steps']} | "
                      f"{1e3 * last(res, 'axisDepth'):.1f} | "
                      f"{1e3 * last(res, 'axisErosionDepth'):.1f} | {last(res, 'eroded'):.2e} | "
                      f"{last(res, 'settlement'):.2e} | {1e3 * last(res, 'width'):.0f} | "
-                     f"{res['excess']:+.0f} |")
+                     f"{res['excess'][0]:+.0f} | {res['excess'][1]:+.0f} |")
     Path(f"{args.out}.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
@@ -347,11 +378,20 @@ def main():
                     help="keep the runs already in benchmarks/runs/jets_dx<DX> that reached "
                          "--end-time (post-processing only) and resume the stopped ones from "
                          "their newest checkpoint")
+    ap.add_argument("--cohesions", default="0,0.5,2,5,10,25",
+                    help="the cohesion group's cohesions [kPa], comma-separated")
     ap.add_argument("--checkpoint-wall", type=float, default=600.0,
                     help="wall-clock seconds between a run's checkpoints")
     ap.add_argument("--build", default=str(ROOT / "build"))
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "jets" / "study"))
     args = ap.parse_args()
+    try:
+        cohesions = [float(c) for c in args.cohesions.split(",")]
+    except ValueError:
+        sys.exit(f"--cohesions: '{args.cohesions}' is not a comma-separated list of kPa")
+    if any(c < 0 for c in cohesions) or len(set(cohesions)) < 2:
+        sys.exit(f"--cohesions: '{args.cohesions}': at least two distinct cohesions >= 0 kPa")
+    GROUPS["cohesion"][2].extend(cohesion_runs(cohesions))
     args.runs = ROOT / "benchmarks" / "runs" / f"jets_dx{args.dx:g}"
     args.bindir = args.runs / "bin"
     if not (args.reuse and (args.bindir / "tfsphSolver").exists()):

@@ -47,7 +47,7 @@ soilLaw:
   DruckerPragerNonAssociated: {cohesion: 0, cohesionConvention: effectiveStress, fit: auto, dilatancyAngle: 0, plasticPotential: criticalState}  # cohesion [Pa], dilatancyAngle [deg]; plasticPotential: criticalState (beta = tan(psi)/6, Eq. 7) | seedPaperEq16 (beta = 3 sin psi)
 dilatancy:
   none: {}
-  PailhaPouliquen: {K3: 4.09, nonlocalLength: 0, nonlocalWeight: 1}  # K3 [-] (Pailha & Pouliquen 2009); phiEq [-] required; nonlocalLength [m], 0: local; nonlocalWeight m [-], 1: the average
+  PailhaPouliquen: {K3: 4.09, nonlocalLength: 0, nonlocalWeight: 1, fluidViscosity: 0}  # K3 [-] (Pailha & Pouliquen 2009); phiEq [-] required; nonlocalLength [m], 0: local; nonlocalWeight m [-], 1: the average; fluidViscosity eta_f [Pa s] of phi_eq(J), 0: rate-independent
 artificialStress:
   none: {}
   MonaghanGray: {epsilon: 0.3, exponent: 4}   # epsilon [-], exponent n [-] (Gray et al. 2001)

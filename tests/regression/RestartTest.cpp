@@ -108,6 +108,16 @@ TEST(Restart, ResumedMixtureSceneWithTheNonlocalDilatancyIsBitwiseIdentical2D) {
     expectSameAfterRestart(dir, 23, 60);
 }
 
+// psi of phi_eq(J): the shear rate that the law and the return read is each step's own (set by its
+// rate evaluation before the return), so the resumed run needs no rate from the one before.
+TEST(Restart, ResumedMixtureSceneWithTheViscousNumberIsBitwiseIdentical2D) {
+    const std::string dir = test::copyTutorial("submergedCollapse2D", "restartViscous2D");
+    test::setKey(dir, "constant/geometry", "particleSpacing", "0.01");
+    test::setKey(dir, "constant/phaseProperties", "phases.soil.dilatancy",
+                 "{type: PailhaPouliquen, K3: 4.09, phiEq: 0.58, fluidViscosity: 1.0e-3}");
+    expectSameAfterRestart(dir, 23, 60);
+}
+
 // A boundary condition that removes particles before each step (an overflow), and its counters.
 TEST(Restart, ResumedSceneIsBitwiseIdenticalWhileAnOverflowRemoves) {
     auto n = expectSameAfterRestart(test::drainingColumn("restartOverflow"), 35, 70);

@@ -279,13 +279,13 @@ TEST(PailhaPouliquenDilatancy, Eq8) {
     auto d = Registry<Dilatancy>::instance().create(
         Dictionary::fromString("type: PailhaPouliquen\nphiEq: 0.58", "test"));
     EXPECT_TRUE(d->active());
-    EXPECT_NEAR(std::tan(d->angle(0.60)), 4.09 * 0.02, 1e-12); // K3 = 4.09 by default
-    EXPECT_GT(d->angle(0.60), 0.0);                            // dense: dilates
-    EXPECT_LT(d->angle(0.55), 0.0);                            // loose: compacts
-    EXPECT_EQ(d->angle(0.58), 0.0);
+    EXPECT_NEAR(std::tan(d->angle(0.60, 0.0, 0.0)), 4.09 * 0.02, 1e-12); // K3 = 4.09 by default
+    EXPECT_GT(d->angle(0.60, 0.0, 0.0), 0.0);                            // dense: dilates
+    EXPECT_LT(d->angle(0.55, 0.0, 0.0), 0.0);                            // loose: compacts
+    EXPECT_EQ(d->angle(0.58, 0.0, 0.0), 0.0);
     auto none = Registry<Dilatancy>::instance().create(Dictionary::fromString("type: none", "t"));
     EXPECT_FALSE(none->active());
-    EXPECT_EQ(none->angle(0.7), 0.0);
+    EXPECT_EQ(none->angle(0.7, 0.0, 0.0), 0.0);
 }
 
 TEST(PailhaPouliquenDilatancy, TheOverNonlocalWeightIsReadAndBounded) {
@@ -305,6 +305,38 @@ TEST(PailhaPouliquenDilatancy, TheOverNonlocalWeightIsReadAndBounded) {
             "type: PailhaPouliquen\nphiEq: 0.58\nnonlocalWeight: 2", "phaseProperties"));
     });
     EXPECT_NE(lengthless.find("nonlocalLength"), std::string::npos) << lengthless;
+}
+
+TEST(PailhaPouliquenDilatancy, TheSteadyStateOfASuspensionFallsWithTheViscousNumber) {
+    // phi_eq(J) = phi_eq / (1 + sqrt(J)), J = eta_f gamma dot / p' (Boyer, Guazzelli & Pouliquen
+    // 2011), tan(psi) = K3 (phi - phi_eq(J)) bounded above by 1.
+    const auto make = [](const std::string& extra) {
+        return Registry<Dilatancy>::instance().create(Dictionary::fromString(
+            "type: PailhaPouliquen\nphiEq: 0.58" + extra, "phaseProperties"));
+    };
+    auto d = make("\nfluidViscosity: 1.0e-3");
+    EXPECT_EQ(d->fluidViscosity(), 1e-3);
+    // J = 1e-3 x 10 / 1 = 0.01: phi_eq(J) = 0.58 / 1.1
+    EXPECT_NEAR(std::tan(d->angle(0.55, 10.0, 1.0)), 4.09 * (0.55 - 0.58 / 1.1), 1e-12);
+    // J = 1e-3 x 40 / 10 = 0.004
+    EXPECT_NEAR(std::tan(d->angle(0.60, 40.0, 10.0)), 4.09 * (0.60 - 0.58 / (1 + std::sqrt(0.004))),
+                1e-12);
+    // At rest (J = 0) Eq. 8 itself, whatever p'.
+    EXPECT_EQ(d->angle(0.55, 0.0, 100.0), std::atan(4.09 * (0.55 - 0.58)));
+    EXPECT_EQ(d->angle(0.55, 0.0, 0.0), std::atan(4.09 * (0.55 - 0.58)));
+    // A liquefied skeleton (p' = 0, or tension) sheared has no steady packing: it dilates at the
+    // bound.
+    EXPECT_DOUBLE_EQ(d->angle(0.55, 1.0, 0.0), M_PI / 4);
+    EXPECT_DOUBLE_EQ(d->angle(0.55, 1.0, -5.0), M_PI / 4);
+    // Faster shear at the same p' dilates more.
+    EXPECT_GT(d->angle(0.55, 100.0, 10.0), d->angle(0.55, 1.0, 10.0));
+    // Without a fluid viscosity (the default) neither the rate nor p' is read.
+    auto plain = make("");
+    EXPECT_EQ(plain->fluidViscosity(), 0.0);
+    EXPECT_EQ(plain->angle(0.55, 10.0, 1.0), std::atan(4.09 * (0.55 - 0.58)));
+    const std::string negative = test::errorOf([&] { make("\nfluidViscosity: -1"); });
+    EXPECT_NE(negative.find("phaseProperties"), std::string::npos) << negative;
+    EXPECT_NE(negative.find("fluidViscosity"), std::string::npos) << negative;
 }
 
 namespace {
@@ -339,8 +371,10 @@ struct ShearTest {
     }
 
     void advance(ShearSample& s, double eyy) const {
-        const double psi = closure.angle(s.phi);
         const DeformationRate d = deformation(eyy);
+        // as the solver: the rate of simple shear and the effective mean pressure p'
+        const double psi =
+            closure.angle(s.phi, 2.0 * sqrtJ2(d.strain), -s.point.sigma.trace() / 3.0);
         step(law, s.point, d, dt, {psi});
         if (waterModulus > 0) s.porePressure -= waterModulus / (1.0 - s.phi) * eyy * dt;
         s.phi -= s.phi * eyy * dt;
@@ -420,7 +454,7 @@ TEST(CriticalState, DrainedSimpleShearReachesPhiEqAtTheRateOfEq7) {
             farthest = std::max(farthest, std::abs(now.phi - kPhiEq));
         });
         EXPECT_LT(farthest, 0.002) << "it must stop at phi_eq, phi0 " << phi0;
-        EXPECT_LT(std::abs(d->angle(s.phi)), 0.05 * kDeg) << "phi0 " << phi0;
+        EXPECT_LT(std::abs(d->angle(s.phi, 0.0, 0.0)), 0.05 * kDeg) << "phi0 " << phi0;
         EXPECT_NEAR(s.point.sigma(0, 1) / test.sigmaN, ratio, 0.005 * ratio) << "phi0 " << phi0;
         EXPECT_NEAR(s.point.sigma(1, 1), -test.sigmaN, 1e-6 * test.sigmaN);
         std::printf("drained, phi0 %.2f: |phi - phiEq| %.2e at 5/K3 (Eq. 7 within %.2f %%), "
@@ -443,7 +477,7 @@ TEST(CriticalState, SeedPaperEq16DilatesEighteenTimesFasterThanEq7) {
         const double before = s.phi, gamma = s.shear;
         test.run(s, 0.01, [](const ShearSample&) {});
         const double dilation = -std::log(s.phi / before) / (s.shear - gamma);
-        const double psi = d->angle(0.5 * (s.phi + before));
+        const double psi = d->angle(0.5 * (s.phi + before), 0.0, 0.0);
         const double expected = std::string(potential) == "seedPaperEq16"
                                     ? 18 * std::cos(psi) * std::tan(psi)
                                     : std::tan(psi);
@@ -469,6 +503,37 @@ TEST(CriticalState, UndrainedShearPorePressureRisesLooseFallsDense) {
         std::printf("undrained, phi0 %.2f: excess pore pressure %.4g Pa, phi %.4f\n", phi0,
                     s.porePressure, s.phi);
     }
+}
+
+TEST(CriticalState, SealedLooseShearStopsLiquefyingAtTheSuspensionsPressure) {
+    // A sealed loose sample (phi0 0.55) sheared at gamma dot = 1/s: on Eq. 8 alone its skeleton
+    // keeps trying to compact and the pore water takes the load until the effective pressure is
+    // all but gone (static liquefaction). On phi_eq(J) with eta_f = 1 Pa s the compaction stops
+    // where phi = phi_eq(J): p' = eta_f gamma dot / J*, J* = (phi_eq / phi - 1)^2 (530 Pa at
+    // the phi = 0.556 to which the pore water's compression lets the sample compact).
+    auto l = law(criticalStateLaw("criticalState"));
+    auto rateIndependent = closure();
+    auto suspension = Registry<Dilatancy>::instance().create(Dictionary::fromString(
+        fmt::format("type: PailhaPouliquen\nK3: {}\nphiEq: {}\nfluidViscosity: 1", kK3, kPhiEq),
+        "test"));
+    const auto shear = [&](const Dilatancy& d) {
+        ShearTest test{*l, d};
+        test.waterModulus = 1000.0 * 20.0 * 20.0;
+        ShearSample s = sample(0.55, test.sigmaN);
+        test.run(s, 3.0 / kK3, [](const ShearSample&) {});
+        return s;
+    };
+    const ShearSample liquefied = shear(*rateIndependent);
+    const ShearSample held = shear(*suspension);
+    const double pLiquefied = -liquefied.point.sigma.trace() / 3.0;
+    const double pHeld = -held.point.sigma.trace() / 3.0;
+    const double root = kPhiEq / held.phi - 1.0, expected = 1.0 * 1.0 / (root * root);
+    EXPECT_LT(pLiquefied, 0.01 * 1e4) << "Eq. 8 alone liquefies the sealed loose sample";
+    EXPECT_NEAR(pHeld, expected, 0.1 * expected);
+    EXPECT_GT(pHeld, 10.0 * pLiquefied);
+    std::printf("sealed loose shear to 3/K3: p' %.4g Pa on Eq. 8, %.4g Pa on phi_eq(J) "
+                "(eta_f gamma dot / J* = %.4g Pa at phi %.4f)\n",
+                pLiquefied, pHeld, expected, held.phi);
 }
 
 TEST(CriticalState, ClosureNeedsAStableDilatingLaw) {

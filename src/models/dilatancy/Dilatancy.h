@@ -17,8 +17,14 @@ public:
     virtual ~Dilatancy() = default;
     /// Whether the closure sets psi (phi_s is then a field of the soil).
     virtual bool active() const = 0;
-    /// The dilatancy angle psi [rad] at volume fraction `phi`.
-    virtual double angle(double phi) const = 0;
+    /// The dilatancy angle psi [rad] at volume fraction `phi`, shear rate `shearRate` [1/s]
+    /// (sqrt(2 gamma_ij gamma_ij) of the deviatoric strain rate: the rate of simple shear) and
+    /// effective mean pressure `pressure` [Pa]; a closure without a fluid viscosity reads phi
+    /// alone.
+    virtual double angle(double phi, double shearRate, double pressure) const = 0;
+    /// eta_f [Pa s] of the viscous number J = eta_f shearRate / pressure that the steady state
+    /// phi_eq(J) reads; 0: phi_eq does not depend on the rate.
+    virtual double fluidViscosity() const { return 0.0; }
     /// The length [m] over which psi reads phi_s (solvers/materials/NonlocalSolidFraction.h);
     /// 0: the particle's own phi_s.
     virtual double nonlocalLength() const { return 0.0; }

@@ -9,7 +9,7 @@ class NoDilatancy final : public Dilatancy {
 public:
     explicit NoDilatancy(const Dictionary&) {}
     bool active() const override { return false; }
-    double angle(double) const override { return 0.0; }
+    double angle(double, double, double) const override { return 0.0; }
 };
 
 } // namespace tfsph

@@ -31,6 +31,7 @@ constexpr const char* kPlasticStrain = "plasticStrain";
 constexpr const char* kVolumeFraction = "solidFraction";           // phi_s
 constexpr const char* kNonlocalFraction = "nonlocalSolidFraction"; // phi_s averaged over l
 constexpr const char* kMeanStress = "meanStress";                  // -tr(sigma) / 3
+constexpr const char* kShearRate = "shearRate"; // 2 |gamma dot| of Eq. 7, for phi_eq(J)
 /// The pore water's compressibility phi_l / Kw over the skeleton's m_v beyond which a mixture
 /// warns (immerse).
 constexpr double kWaterCompressibilityRatio = 1.0;
@@ -88,7 +89,7 @@ void ElastoPlastic<D>::checkDilatancy(const Dictionary& law, const Dictionary& c
                                      "closure's angle, so phi_s would not move towards phi_eq; "
                                      "allowed with a closure: DruckerPragerNonAssociated",
                                      law.get<std::string>("type")));
-    const double psi = dilatancy_->angle(phi0_), limit = M_PI / 4.0;
+    const double psi = dilatancy_->angle(phi0_, 0.0, 0.0), limit = M_PI / 4.0;
     if (std::abs(psi) > limit)
         closure.fail("K3",
                      fmt::format("the initial packing phi0 = {} has the dilatancy angle {:.3g} "
@@ -138,6 +139,8 @@ template <int D> std::vector<FieldSpec> ElastoPlastic<D>::fields() const {
                                   {"acceleration", K::vector, "m/s^2", false, false, false}};
     if (hasVolumeFraction_) out.push_back({kVolumeFraction, K::scalar, "-", false, true, true});
     if (nonlocal()) out.push_back({kNonlocalFraction, K::scalar, "-", false, true, true});
+    // Every step's rate evaluation sets it before the return reads it: not checkpointed.
+    if (viscous()) out.push_back({kShearRate, K::scalar, "1/s", false, false, true});
     return out;
 }
 
@@ -628,14 +631,20 @@ template <int D> void ElastoPlastic<D>::constitutiveRates(PhaseState<D>& s) {
     const bool closure = dilatancy_->active();
     const double* phi = hasVolumeFraction_ ? s.set.scalar(kVolumeFraction).data() : nullptr;
     const double* phiPsi = nonlocal() ? s.set.scalar(kNonlocalFraction).data() : phi;
+    double* rates = viscous() ? s.set.scalar(kShearRate).data() : nullptr;
     const double dt = s.lastDt;
     const bool diffuse = stressDiffusion_.active();
     const auto n = static_cast<std::ptrdiff_t>(s.set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const DeformationRate d = deformation<D>(velocityGradient_[i]);
-        const SoilState state{closure ? dilatancy_->angle(phiPsi[i]) : 0.0, phi ? phi[i] : 1.0};
-        const StressRate r = law_->rate(loadTensor<D>(sigma, i), d, state, dt);
+        const Tensor3 stress = loadTensor<D>(sigma, i);
+        // The rate of simple shear, twice Eq. 7's |gamma dot|, as the viscous number takes it.
+        const double shear = rates ? 2.0 * sqrtJ2(d.strain) : 0.0;
+        if (rates) rates[i] = shear;
+        const double psi =
+            closure ? dilatancy_->angle(phiPsi[i], shear, -stress.trace() / 3.0) : 0.0;
+        const StressRate r = law_->rate(stress, d, {psi, phi ? phi[i] : 1.0}, dt);
         storeTensor<D>(rate, i, diffuse ? Tensor3(r.rate + stressDiffusionRate_[i]) : r.rate);
         plasticRate[i] = r.plasticStrain;
     }
@@ -687,10 +696,13 @@ template <int D> void ElastoPlastic<D>::stateChanged(PhaseState<D>& s) {
     }
     if (nonlocal()) averageSolidFraction(s);
     const double* phiPsi = nonlocal() ? s.set.scalar(kNonlocalFraction).data() : phi;
+    const double* rates = viscous() ? s.set.scalar(kShearRate).data() : nullptr;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const double psi = closure ? dilatancy_->angle(phiPsi[i]) : 0.0;
         Tensor3 sigma = loadTensor<D>(comp, i);
+        const double shear = rates ? rates[i] : 0.0; // of the last rate evaluation
+        const double psi =
+            closure ? dilatancy_->angle(phiPsi[i], shear, -sigma.trace() / 3.0) : 0.0;
         plastic[i] += law_->returnToYieldSurface(sigma, {psi, phi ? phi[i] : 1.0});
         storeTensor<D>(comp, i, sigma);
         meanStress[i] = -sigma.trace() / 3.0;
@@ -721,7 +733,7 @@ std::vector<std::string> ElastoPlastic<D>::describe(const std::string& name) con
     std::vector<std::string> out;
     out.push_back(fmt::format("  {}: law {}; rho0 {} kg/m^3, sound speed sqrt(E/rho0) = {:.4g} m/s",
                               name, law_->describe(), rho0_, soundSpeed_));
-    out.push_back(fmt::format("  {} dilatancy closure {}{}{}", name, dilatancyName_,
+    out.push_back(fmt::format("  {} dilatancy closure {}{}{}{}", name, dilatancyName_,
                               hasVolumeFraction_ ? fmt::format(", phi0 {}", phi0_) : "",
                               nonlocal() ? fmt::format(", psi from phi_s averaged over {} m "
                                                        "({:.3g} Shepard passes of the kernel), "
@@ -729,7 +741,11 @@ std::vector<std::string> ElastoPlastic<D>::describe(const std::string& name) con
                                                        dilatancy_->nonlocalLength(),
                                                        passes_.whole + passes_.fraction,
                                                        dilatancy_->nonlocalWeight())
-                                         : ""));
+                                         : "",
+                              viscous() ? fmt::format(", phi_eq(J) at the viscous number of "
+                                                      "eta_f = {} Pa s",
+                                                      dilatancy_->fluidViscosity())
+                                        : ""));
     std::vector<std::string> terms = {kernelGradientCorrection_
                                           ? "continuity from the corrected velocity gradient"
                                           : "continuity",

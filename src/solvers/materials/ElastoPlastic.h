@@ -100,6 +100,8 @@ private:
     void constitutiveRates(PhaseState<D>& s);
     bool damping(double time) const;
     bool nonlocal() const { return dilatancy_->active() && dilatancy_->nonlocalLength() > 0; }
+    /// Whether psi reads the viscous number (phi_eq(J)), and so the shear rate.
+    bool viscous() const { return dilatancy_->active() && dilatancy_->fluidViscosity() > 0; }
     void averageSolidFraction(PhaseState<D>& s);
 
     std::string dilatancyName_, avName_, stressName_, stressDiffusionName_;
