@@ -19,7 +19,8 @@ phases.soil.kernelGradientCorrection of system/sphSchemes set to true). At every
     mass);
   - top: the fall of the column's top at the wall (the highest particle within 0.01 m of it);
 and, over each write interval, the width of the zone that holds half the soil's plastic shear
-(band_width: a shear band's or a basal sheet's thickness).
+(band_width: a shear band's or a basal sheet's thickness), and the soil's mean effective
+pressure p' at each write time (pressure_Pa, of meanStress: how far the skeleton has liquefied).
 For each metric and packing at END_TIME the table gives the values per dx, the differences of
 successive spacings and the observed order log2(|d1| / |d2|) where both differences are above
 round-off. Writes <out>.csv (every write time and run), <out>.md and <out>.png.
@@ -54,7 +55,7 @@ METRICS = ("gain", "toe", "centroid", "top")
 
 
 def soil(bindir, case, t):
-    """The soil particles at write time t: x, y, id and plasticStrain of each."""
+    """The soil particles at write time t: x, y, id, plasticStrain and meanStress of each."""
     out = case / "postProcessing" / f"soil_{t:g}.csv"
     out.parent.mkdir(exist_ok=True)
     cmd = [str(bindir / "tfsphToCsv"), "-case", str(case), "--block", "soil", "--output", str(out),
@@ -62,7 +63,8 @@ def soil(bindir, case, t):
     subprocess.run(cmd, env=h.child_env(bindir), check=True, stdout=subprocess.DEVNULL)
     with open(out) as f:
         return [{"x": float(r["x"]), "y": float(r["y"]), "id": int(float(r["id"])),
-                 "plastic": float(r["plasticStrain"])} for r in csv.DictReader(f)]
+                 "plastic": float(r["plasticStrain"]), "p": float(r["meanStress"])}
+                for r in csv.DictReader(f)]
 
 
 def band_width(before, after, dx):
@@ -141,6 +143,7 @@ def run_case(args, case, dx, packing):
                "solver_wall_s": r["solver_wall_s"]}
         row.update({f"{k}_m": m[k] - start[k] for k in METRICS})
         row["band_m"] = band_width(before, now, dx)
+        row["pressure_Pa"] = sum(q["p"] for q in now) / len(now)  # equal masses
         rows.append(row)
         before = now
     last = rows[-1]
@@ -161,6 +164,18 @@ def convergence(rows, dxs, end):
                      and abs(d[-2]) > 1e-7 else float("nan"))
             out.append({"packing": packing, "metric": k, "values": v, "differences": d, "order": order})
     return out
+
+
+def per_time_table(title, when, key, packings, dxs, times, rows, cell):
+    """Markdown lines of `key` per packing and spacing (rows) and write time (columns)."""
+    lines = ["", title, "", "| packing | dx [mm] | " + " | ".join(f"{when} {t:g} s" for t in times)
+             + " |", "|---|---:|" + "---:|" * len(times)]
+    for p in packings:
+        for dx in dxs:
+            values = [next(r[key] for r in rows if r["dx"] == dx and r["packing"] == p
+                           and abs(r["t"] - t) < 1e-9) for t in times]
+            lines.append(f"| {p} | {1e3 * dx:g} | " + " | ".join(cell(v, dx) for v in values) + " |")
+    return lines
 
 
 def write_markdown(path, args, info, dxs, conv, rows, total_s):
@@ -192,16 +207,13 @@ def write_markdown(path, args, info, dxs, conv, rows, total_s):
                  for o in orders]
         lines.append(f"| {p} | " + " | ".join("–" if math.isnan(o) else f"{o:.2f}" for o in cells)
                      + " |")
-    lines += ["", "Width of the zone that holds half the plastic shear of each write interval (mm, and in "
-              "spacings; `band_width`):", "",
-              "| packing | dx [mm] | " + " | ".join(f"until {t:g} s" for t in times) + " |",
-              "|---|---:|" + "---:|" * len(times)]
-    for p in args.packings:
-        for dx in dxs:
-            cells = [next(r["band_m"] for r in rows if r["dx"] == dx and r["packing"] == p
-                          and abs(r["t"] - t) < 1e-9) for t in times]
-            lines.append(f"| {p} | {1e3 * dx:g} | " + " | ".join(
-                "–" if math.isnan(w) else f"{1e3 * w:.1f} ({w / dx:.1f})" for w in cells) + " |")
+    lines += per_time_table(
+        "Width of the zone that holds half the plastic shear of each write interval (mm, and in "
+        "spacings; `band_width`):", "until", "band_m", args.packings, dxs, times, rows,
+        lambda w, dx: "–" if math.isnan(w) else f"{1e3 * w:.1f} ({w / dx:.1f})")
+    lines += per_time_table(
+        "Mean effective pressure p' of the soil (`meanStress`, Pa; a liquefied skeleton has none "
+        "left):", "t =", "pressure_Pa", args.packings, dxs, times, rows, lambda c, dx: f"{c:.0f}")
     lines += ["", "| dx [mm] | packing | particles | steps | solver wall [s] |", "|---:|---|---:|---:|---:|"]
     for dx in dxs:
         for p in args.packings:
