@@ -108,14 +108,30 @@ TEST(Restart, ResumedMixtureSceneWithTheNonlocalDilatancyIsBitwiseIdentical2D) {
     expectSameAfterRestart(dir, 23, 60);
 }
 
-// psi of phi_eq(J): the shear rate that the law and the return read is each step's own (set by its
-// rate evaluation before the return), so the resumed run needs no rate from the one before.
-TEST(Restart, ResumedMixtureSceneWithTheViscousNumberIsBitwiseIdentical2D) {
-    const std::string dir = test::copyTutorial("submergedCollapse2D", "restartViscous2D");
+/// The number of steps after which the scene in `dir` next changes its sets before a step (an
+/// inlet inserts or an overflow removes), at least `from`.
+int stepsBeforeTheSetsChange(const std::string& dir, int from) {
+    Case c(dir);
+    auto s = makeSolver(c);
+    advance(*s, from);
+    for (int k = from;; ++k) {
+        const std::size_t n = s->particleCount();
+        advance(*s, 1);
+        if (s->particleCount() != n) return k;
+    }
+}
+
+// psi of phi_eq(J) reads the shear rate of the last rate evaluation. Where an inlet or an
+// overflow changes the sets before a step, the return runs before the step's first rate
+// evaluation, on the rate of the step before: the checkpoint must carry it. The impinging jet at
+// dx = 10 mm, its soil yielding under the jet, split just before a step whose inlet inserts.
+TEST(Restart, ResumedJetSceneWithTheViscousNumberIsBitwiseIdentical2D) {
+    const std::string dir = test::copyTutorial("impingingJet2D", "restartViscous2D");
     test::setKey(dir, "constant/geometry", "particleSpacing", "0.01");
     test::setKey(dir, "constant/phaseProperties", "phases.soil.dilatancy",
                  "{type: PailhaPouliquen, K3: 4.09, phiEq: 0.58, fluidViscosity: 1.0e-3}");
-    expectSameAfterRestart(dir, 23, 60);
+    const int split = stepsBeforeTheSetsChange(dir, 300);
+    expectSameAfterRestart(dir, split, split + 20);
 }
 
 // A boundary condition that removes particles before each step (an overflow), and its counters.

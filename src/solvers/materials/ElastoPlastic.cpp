@@ -139,8 +139,9 @@ template <int D> std::vector<FieldSpec> ElastoPlastic<D>::fields() const {
                                   {"acceleration", K::vector, "m/s^2", false, false, false}};
     if (hasVolumeFraction_) out.push_back({kVolumeFraction, K::scalar, "-", false, true, true});
     if (nonlocal()) out.push_back({kNonlocalFraction, K::scalar, "-", false, true, true});
-    // Every step's rate evaluation sets it before the return reads it: not checkpointed.
-    if (viscous()) out.push_back({kShearRate, K::scalar, "1/s", false, false, true});
+    // Checkpointed: where an inlet or overflow changes the sets before a step, the return runs
+    // before the step's rate evaluation, on the rate of the step before.
+    if (viscous()) out.push_back({kShearRate, K::scalar, "1/s", false, true, true});
     return out;
 }
 
