@@ -212,7 +212,7 @@ def execute(args, run):
     resumed = RE_RESUMED.findall(log)  # a resumed run's End counts the steps since its restart
     return {"rows": rows, "wall_s": float(end[2]), "segments": 1 + len(resumed),
             "steps": int(end[1]) + (int(resumed[-1]) if resumed else 0),
-            "excess": excess_pore_pressure(args, case, run, args.dx)}
+            "excess": excess_pore_pressure(args, case, run)}
 
 
 def last_block(args, case, block):
@@ -224,7 +224,7 @@ def last_block(args, case, block):
     return np.genfromtxt(out, delimiter=",", names=True)
 
 
-def excess_pore_pressure(args, case, run, dx):
+def excess_pore_pressure(args, case, run):
     """The soil's mean excess pore pressure under the jet at the last write time (x < D_j, the
     top 0.03 m of the bed there), twice: over the still water's hydrostatic pressure at the same
     depth, rho_w g (D_w - y), and over the water's mean pressure within 2 dx above the bed's
@@ -234,7 +234,7 @@ def excess_pore_pressure(args, case, run, dx):
     column = soil["x"] < run.dj
     surface = soil["y"][column].max()
     under = column & (soil["y"] > surface - 0.03)
-    above = (water["x"] < run.dj) & (water["y"] > surface) & (water["y"] < surface + 2 * dx)
+    above = (water["x"] < run.dj) & (water["y"] > surface) & (water["y"] < surface + 2 * args.dx)
     if not above.any():
         sys.exit(f"{case}: no water within 2 dx above the bed's surface at x < D_j")
     at_surface = float(water["pressure"][above].mean())

@@ -527,10 +527,10 @@ TEST(CriticalState, SealedLooseShearStopsLiquefyingAtTheSuspensionsPressure) {
     const ShearSample held = shear(*suspension);
     const double pLiquefied = -liquefied.point.sigma.trace() / 3.0;
     const double pHeld = -held.point.sigma.trace() / 3.0;
-    const double root = kPhiEq / held.phi - 1.0, expected = 1.0 * 1.0 / (root * root);
+    const double etaRate = 1.0 * 1.0; // eta_f [Pa s] x the test's gamma dot [1/s]
+    const double root = kPhiEq / held.phi - 1.0, expected = etaRate / (root * root);
     EXPECT_LT(pLiquefied, 0.01 * 1e4) << "Eq. 8 alone liquefies the sealed loose sample";
-    EXPECT_NEAR(pHeld, expected, 0.1 * expected);
-    EXPECT_GT(pHeld, 10.0 * pLiquefied);
+    EXPECT_NEAR(pHeld, expected, 0.02 * expected);
     std::printf("sealed loose shear to 3/K3: p' %.4g Pa on Eq. 8, %.4g Pa on phi_eq(J) "
                 "(eta_f gamma dot / J* = %.4g Pa at phi %.4f)\n",
                 pLiquefied, pHeld, expected, held.phi);
