@@ -470,13 +470,17 @@ TEST(Mixture, SubmergedCollapseDenseAgainstLoose) {
     EXPECT_GT(loose.basalExcessPressure, 0.0);
 }
 
-// The dense column at the tutorial's spacing against the finest run of the convergence study
-// (benchmarks/results/submergedCollapseNonlocal_l10mm_m2_noWaterAV_dense4.md: the centre of
-// mass moves 6.82, 8.31 and 9.25 mm by 0.6 s at dx = 5, 2.5 and 1.25 mm, the two finest within
-// 10 %). Metric: the shift in x of the soil's centre of mass at 0.6 s; tolerance: within 30 %
-// of the 1.25 mm run's 9.25 mm (5 mm is 26 % short of it). The model before (psi of the
-// particle's own phi_s, the water's artificial viscosity alpha = 0.1) moved 5.03 mm here
-// against 10.77 mm at 1.25 mm (53 % short) and fails.
+// The dense column at the tutorial's spacing against the finest runs of the convergence study,
+// while it flows and once its deposit has stopped. At 0.6 s
+// (benchmarks/results/submergedCollapseNonlocal_l10mm_m2_noWaterAV_dense4.md: the centre of mass
+// moves 6.82, 8.31 and 9.25 mm at dx = 5, 2.5 and 1.25 mm, the two finest within 10 %) the metric
+// is the shift in x of the soil's centre of mass, within 30 % of the 1.25 mm run's 9.25 mm (5 mm
+// is 26 % short of it); the model before (psi of the particle's own phi_s, the water's artificial
+// viscosity alpha = 0.1) moved 5.03 mm here against 10.77 mm at 1.25 mm and fails. At 2 s
+// (benchmarks/results/submergedCollapseLong.md: 3.40, 13.00 and 13.31 mm at dx = 10, 5 and
+// 2.5 mm, order 5.0, the deposit still from about 1.3 s) the shift is within 10 % of the 2.5 mm
+// run's 13.31 mm (the bound on the two finest; this case: 12.86 mm), and it has stopped: it
+// moves by less than 2 % of itself over 1.8-2 s (0.5 % at 5 mm; at 10 mm, still creeping, 7 %).
 TEST(Mixture, SubmergedDenseColumnAtTheTutorialsSpacingIsNearItsFinestRun) {
     Case c(submergedCollapse("submergedCollapseDense0.6s", 0.60));
     Scene<2> s(c);
@@ -492,6 +496,16 @@ TEST(Mixture, SubmergedDenseColumnAtTheTutorialsSpacingIsNearItsFinestRun) {
                 "run: %.2f mm, %.0f %% short)\n",
                 1e3 * shift, 1e3 * finest, 100 * (1 - shift / finest));
     EXPECT_NEAR(shift, finest, 0.3 * finest);
+    runTo(s, 1.8);
+    const double before = centre() - start;
+    runTo(s, 2.0);
+    const double deposit = centre() - start, finestDeposit = 13.31e-3;
+    std::printf("its deposit, 2 s: centre of mass moved %.2f mm (the 2.5 mm run: %.2f mm, %+.1f "
+                "%%), %.2f mm over 1.8-2 s\n",
+                1e3 * deposit, 1e3 * finestDeposit, 100 * (deposit / finestDeposit - 1),
+                1e3 * (deposit - before));
+    EXPECT_NEAR(deposit, finestDeposit, 0.1 * finestDeposit);
+    EXPECT_LT(std::abs(deposit - before), 0.02 * deposit);
 }
 
 /// The largest |p_after - p_before| of one step at the water particles in the soil column's
